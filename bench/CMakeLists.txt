@@ -1,0 +1,11 @@
+# Every bench/<name>_bench.cpp is one Google Benchmark executable, bench_<name>.
+find_package(benchmark REQUIRED)
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source IN LISTS _benches)
+  get_filename_component(stem ${source} NAME_WE)
+  string(REGEX REPLACE "_bench$" "" name ${stem})
+  add_executable(bench_${name} ${source})
+  target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src
+                                                   ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(bench_${name} PRIVATE cbfstl::cbfstl benchmark::benchmark cbfstl_warnings)
+endforeach()

@@ -1,0 +1,11 @@
+# Each examples/NN_name.cpp is a short program over the public API; the tests run them all.
+file(GLOB _examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/[0-9][0-9]_*.cpp)
+foreach(source IN LISTS _examples)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(example_${name} ${source})
+  target_link_libraries(example_${name} PRIVATE cbfstl::cbfstl cbfstl_warnings)
+  if(CBFSTL_BUILD_TESTS)
+    add_test(NAME example.${name} COMMAND example_${name})
+    set_tests_properties(example.${name} PROPERTIES LABELS example TIMEOUT 300)
+  endif()
+endforeach()

@@ -1,0 +1,59 @@
+#pragma once
+/// \file
+/// The interface shared by every constraint term: a term looks at the robot state, the time
+/// and what the robot perceives, and writes barrier samples (h, dh/dx, dh/dt) into storage the
+/// controller preallocated. The controller turns each sample into the QP row
+///     dh/dx (f(x) + g(x) u) + dh/dt >= -k h
+/// with the term's gain k; terms know geometry only, not the robot model.
+
+#include <Eigen/Core>
+#include <span>
+#include <string_view>
+
+#include "cbfstl/model/robot_model.hpp"
+
+namespace cbfstl::cbf {
+
+/// One barrier value with its exact derivatives.
+struct BarrierSample {
+  double h = 0.0;                                         ///< barrier value; safe iff >= 0
+  Eigen::RowVector3d dh_dx = Eigen::RowVector3d::Zero();  ///< dh/d[x, y, theta]
+  double dh_dt = 0.0;                                     ///< explicit time derivative
+};
+
+/// A walking person as perceived: world position [m], world velocity [m/s], body radius [m].
+struct Person {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  double radius = 0.25;
+};
+
+/// The guided user as perceived: world position [m] and velocity [m/s].
+struct User {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+};
+
+/// Everything a term may look at in one step. Spans point into the caller's storage.
+struct TermInput {
+  model::State x = model::State::Zero();  ///< robot state [x, y, theta]
+  double t = 0.0;                         ///< time [s]
+  std::span<const Person> people{};       ///< moving people (the user excluded)
+  const User* user = nullptr;             ///< the guided user, if perceived
+};
+
+/// A constraint term producing up to max_rows() barrier samples per step.
+class BarrierTerm {
+ public:
+  virtual ~BarrierTerm() = default;
+  /// Upper bound on the samples write() produces; fixed after construction.
+  [[nodiscard]] virtual int max_rows() const noexcept = 0;
+  /// Writes the samples for this step into out[0..k) and returns k (<= out.size(); rows that do
+  /// not fit are dropped, so pass max_rows() samples).
+  /// Never throws, never allocates.
+  virtual int write(const TermInput& input, std::span<BarrierSample> out) const noexcept = 0;
+  /// Short name used in results and traces ("obstacles", "people", "fov", "stl").
+  [[nodiscard]] virtual std::string_view name() const noexcept = 0;
+};
+
+}  // namespace cbfstl::cbf

@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// Moving people (method.md section 5): for person j at o_j(t) with velocity v_j,
+///     h = ||p - o_j||^2 - D_j^2,  D_j = r_j + R + d_safe,
+///     dh/dx = [2 (p - o_j)^T, 0],  dh/dt = -2 (p - o_j)^T v_j.
+
+#include "cbfstl/cbf/barrier.hpp"
+
+namespace cbfstl::cbf {
+
+struct PeopleTermSettings {
+  double robot_radius = 0.3;   ///< R [m], > 0
+  double safety_margin = 0.2;  ///< d_safe [m], >= 0; personal space beyond the body radius
+  int max_people = 64;         ///< rows reserved; extra people beyond this are ignored (reported)
+  /// Also treat the guided user as a person to avoid (radius user_radius).
+  bool include_user = true;
+  double user_radius = 0.25;  ///< [m]
+  void validate() const;      ///< throws cbfstl::Error naming the field and value
+};
+
+/// One row per perceived person in input order, at most max_people (the rest are ignored; the
+/// controller reports the overflow), then one for the user if include_user and a user is
+/// perceived.
+class PeopleTerm final : public BarrierTerm {
+ public:
+  explicit PeopleTerm(const PeopleTermSettings& settings = {});
+  [[nodiscard]] int max_rows() const noexcept override;
+  int write(const TermInput& input, std::span<BarrierSample> out) const noexcept override;
+  [[nodiscard]] std::string_view name() const noexcept override { return "people"; }
+  [[nodiscard]] const PeopleTermSettings& settings() const noexcept { return settings_; }
+
+ private:
+  PeopleTermSettings settings_;
+};
+
+}  // namespace cbfstl::cbf

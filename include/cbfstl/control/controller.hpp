@@ -1,0 +1,88 @@
+#pragma once
+/// \file
+/// The controller: every step it assembles one QP from the constraint terms (method.md
+/// section 5), solves it and applies the relaxation ladder:
+///   hard   : static obstacles, people, wheel box, planar speed cap (cone)
+///   soft   : the STL row and the FOV rows, each group with its own slack and weights
+///   fallback: if the hard rows alone conflict, the least-violation command (kInfeasible).
+/// step() never throws and never allocates; all storage is sized at construction.
+
+#include <memory>
+#include <vector>
+
+#include "cbfstl/cbf/field_of_view.hpp"
+#include "cbfstl/cbf/obstacles.hpp"
+#include "cbfstl/cbf/people.hpp"
+#include "cbfstl/cbf/stl_barrier.hpp"
+#include "cbfstl/control/settings.hpp"
+#include "cbfstl/control/step_result.hpp"
+#include "cbfstl/model/robot_model.hpp"
+#include "cbfstl/qp/problem.hpp"
+#include "cbfstl/qp/solver.hpp"
+
+namespace cbfstl::control {
+
+class Controller {
+ public:
+  /// Validates the settings and obstacles (throws cbfstl::Error) and sizes every buffer.
+  /// `model` must outlive the controller.
+  Controller(const model::RobotModel& model, cbf::StaticObstacles obstacles,
+             const ControllerSettings& settings = {});
+
+  /// The STL barrier to enforce (not owned; null = none).
+  void set_stl_barrier(cbf::BarrierProvider* provider) noexcept;
+
+  /// One control step. Never throws, never allocates; `result.input` is always finite.
+  void step(const Observation& observation, StepResult& result) noexcept;
+
+  /// The QP of the last step and its answer (for logging, e.g. io::QpLogWriter).
+  [[nodiscard]] const qp::Problem& last_problem() const noexcept { return problem_; }
+  [[nodiscard]] const qp::Result& last_qp_result() const noexcept { return qp_result_; }
+
+  [[nodiscard]] const ControllerSettings& settings() const noexcept { return settings_; }
+  [[nodiscard]] const model::RobotModel& model() const noexcept { return model_; }
+  [[nodiscard]] int max_rows() const noexcept { return problem_.capacity().max_rows; }
+
+  /// Makes the next solve start cold (e.g. after a jump in time).
+  void reset() noexcept { solver_.reset(); }
+
+ private:
+  struct RowOrigin {
+    TermKind term;
+    int index;
+  };
+
+  bool validate_observation(const Observation& observation) const noexcept;
+  std::span<const cbf::Person> nearest_people(const Observation& observation,
+                                              int& dropped) noexcept;
+  void build_cost(const Observation& observation) noexcept;
+  double max_yaw_rate() const noexcept;
+  bool add_term_rows(const cbf::BarrierTerm& term, TermKind kind, const cbf::TermInput& input,
+                     double gain, int slack_column, StepResult& result) noexcept;
+  void fill_result(const model::State& x, StepResult& result) noexcept;
+  void fail(StepStatus status, StepResult& result) noexcept;
+
+  const model::RobotModel& model_;
+  ControllerSettings settings_;
+  cbf::ObstacleTerm obstacle_term_;
+  cbf::PeopleTerm people_term_;
+  cbf::FieldOfViewTerm fov_term_;
+  cbf::StlBarrierTerm stl_term_;
+
+  int num_inputs_;
+  int stl_slack_column_;
+  int fov_slack_column_;
+
+  // Per-step storage, sized at construction.
+  model::InputMatrix g_;
+  model::State drift_;
+  std::vector<cbf::BarrierSample> samples_;
+  std::vector<RowOrigin> row_origin_;
+  std::vector<cbf::Person> people_buffer_;
+  std::vector<std::pair<double, int>> people_order_;
+  qp::Problem problem_;
+  qp::Result qp_result_;
+  qp::Solver solver_;
+};
+
+}  // namespace cbfstl::control

@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// Controller settings (method.md section 5): cost, CBF gains, slack weights, the speed cap and
+/// the settings of each constraint term.
+
+#include "cbfstl/cbf/field_of_view.hpp"
+#include "cbfstl/cbf/obstacles.hpp"
+#include "cbfstl/cbf/people.hpp"
+#include "cbfstl/qp/solver.hpp"
+
+namespace cbfstl::control {
+
+struct ControllerSettings {
+  /// Weight of the input cost u^T Q u with Q = input_weight * I [1/(input unit)^2]. The paper
+  /// minimises u^T Q u with unspecified Q.
+  double input_weight = 1.0;
+  /// Weight of ||u - u_nom||^2 when the observation carries a nominal command (beyond the
+  /// paper; 0 disables tracking even when a nominal is given).
+  double nominal_weight = 1.0;
+
+  /// Linear class-K gains alpha(h) = k h [1/s] per term kind.
+  double stl_gain = 1.0;
+  double obstacle_gain = 2.0;
+  double person_gain = 2.0;
+  double fov_gain = 2.0;
+
+  /// The planar speed cap v_max [m/s] (exact cone).
+  double max_speed = 1.0;
+
+  /// Control period T [s] of a zero-order-hold loop; 0 = continuous-time rows (the paper).
+  /// When T > 0 every hard row (obstacles, people) is tightened by the sampled-data margin
+  /// 1/2 ||dh/dp|| omega_max v_max T, which bounds how far the barrier can dip within one
+  /// held step when the robot turns (constant wheel speeds move it along an arc). With it,
+  /// h >= 0 holds at every sample, not only in continuous time (beyond the paper).
+  double sampling_period = 0.0;
+
+  /// Enforce the field-of-view rows when a user is perceived.
+  bool enable_fov = true;
+
+  /// Soft rows (STL, FOV) get a slack s >= 0 each group, costed linear_weight * s +
+  /// quadratic_weight * s^2. The linear part makes the penalty exact: while the hard rows
+  /// allow it, the slack stays exactly 0 (a purely quadratic penalty would always leak).
+  double stl_slack_linear_weight = 1e4;
+  double stl_slack_quadratic_weight = 1e2;
+  double fov_slack_linear_weight = 1e3;
+  double fov_slack_quadratic_weight = 1e1;
+
+  cbf::ObstacleTermSettings obstacles;
+  cbf::PeopleTermSettings people;
+  cbf::FieldOfViewSettings fov;
+  qp::SolverSettings solver;
+
+  /// Throws cbfstl::Error naming the field and the value, e.g.
+  /// `controller.max_speed = -1: must be > 0`.
+  void validate() const;
+};
+
+}  // namespace cbfstl::control

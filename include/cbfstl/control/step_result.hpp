@@ -1,0 +1,75 @@
+#pragma once
+/// \file
+/// What one control step observes and what it reports.
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "cbfstl/cbf/barrier.hpp"
+#include "cbfstl/model/robot_model.hpp"
+#include "cbfstl/qp/result.hpp"
+
+namespace cbfstl::control {
+
+/// Everything the controller is told at one step. Spans point into the caller's storage.
+struct Observation {
+  double time = 0.0;                          ///< t [s]
+  model::State state = model::State::Zero();  ///< robot [x, y, theta]
+  std::optional<cbf::User> user;              ///< the guided user, when perceived
+  std::span<const cbf::Person> people{};      ///< other moving people
+  std::optional<model::Input> nominal;        ///< optional command to track
+};
+
+/// The outcome of a step; every status carries a usable, finite command.
+enum class StepStatus {
+  kSolved,         ///< every row met, no slack used
+  kRelaxed,        ///< hard rows met; STL and/or FOV rows needed slack (see the slacks)
+  kInfeasible,     ///< the hard rows conflict: least-violation command
+  kSolverFailure,  ///< the solver hit its iteration limit: zero command
+  kInvalidInput,   ///< NaN/inf in the observation or a term: zero command
+};
+
+[[nodiscard]] std::string_view to_string(StepStatus status) noexcept;
+
+/// The constraint terms, in row order.
+enum class TermKind { kObstacles = 0, kPeople, kFieldOfView, kStl };
+inline constexpr int kNumTermKinds = 4;
+[[nodiscard]] std::string_view to_string(TermKind kind) noexcept;
+
+struct TermReport {
+  int rows = 0;  ///< rows written this step
+  /// Smallest barrier value over the term's rows (+inf when it wrote none).
+  double min_barrier = std::numeric_limits<double>::infinity();
+};
+
+/// An active constraint of the solved QP, named in the controller's terms.
+struct ActiveRow {
+  enum class Kind { kTermRow, kInputBound, kSpeedCap, kSlackBound };
+  Kind kind = Kind::kTermRow;
+  TermKind term = TermKind::kObstacles;  ///< for kTermRow
+  int index = 0;  ///< row within the term, or the input index for kInputBound
+};
+
+struct StepResult {
+  StepStatus status = StepStatus::kInvalidInput;
+  model::Input input;                         ///< the command u (wheel speeds for Omni3)
+  model::Twist twist = model::Twist::Zero();  ///< body twist the command produces
+  double planar_speed = 0.0;                  ///< ||v|| [m/s]
+  double stl_slack = 0.0;                     ///< slack of the STL row (0 = met)
+  double fov_slack = 0.0;                     ///< slack shared by the FOV rows (0 = met)
+  std::array<TermReport, kNumTermKinds> terms{};
+  std::array<ActiveRow, qp::kMaxVariables + qp::kMaxCones> active{};
+  int num_active = 0;
+  int people_dropped = 0;  ///< people beyond capacity (the farthest are dropped)
+  int iterations = 0;      ///< QP iterations
+  qp::Status qp_status = qp::Status::kInvalidInput;
+
+  [[nodiscard]] const TermReport& term(TermKind kind) const noexcept {
+    return terms[static_cast<int>(kind)];
+  }
+};
+
+}  // namespace cbfstl::control

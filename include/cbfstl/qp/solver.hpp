@@ -1,0 +1,55 @@
+#pragma once
+/// \file
+/// Exact dense solver for qp::Problem: an active-set method for the linear rows and the box,
+/// with each second-order cone handled exactly (no polygon): when a cone is active its
+/// multiplier is found by a safeguarded Newton iteration on the KKT conditions to machine
+/// precision. Warm-starts from the previous solve's active set. Allocates only in the
+/// constructor.
+
+#include <memory>
+
+#include "cbfstl/qp/problem.hpp"
+#include "cbfstl/qp/result.hpp"
+
+namespace cbfstl::qp {
+
+struct SolverSettings {
+  /// Limit on active-set changes plus cone Newton steps per solve.
+  int max_iterations = 200;
+  /// Feasibility tolerance on scaled constraint violation.
+  double feasibility_tolerance = 1e-10;
+  /// Start from the previous solve's active set (when the problem shape is unchanged).
+  bool warm_start = true;
+
+  /// Throws cbfstl::Error naming the field and the value.
+  void validate() const;
+};
+
+class Solver {
+ public:
+  /// Validates both arguments (throws cbfstl::Error) and allocates the workspace.
+  explicit Solver(const Capacity& capacity, const SolverSettings& settings = {});
+  ~Solver();
+  Solver(Solver&&) noexcept;
+  Solver& operator=(Solver&&) noexcept;
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  /// Solves `problem` (whose capacity must not exceed this solver's) into `result`.
+  /// Never throws, never allocates. Infeasible constraints give Status::kInfeasible with
+  /// result.u the least-violation point: the u within the box and the cones that minimises
+  /// the largest scaled row violation max_i (b_i - a_i u) / ||a_i||, ties broken by the
+  /// objective.
+  Status solve(const Problem& problem, Result& result) noexcept;
+
+  /// Forgets the warm start.
+  void reset() noexcept;
+
+  [[nodiscard]] const SolverSettings& settings() const noexcept;
+
+ private:
+  struct Workspace;
+  std::unique_ptr<Workspace> workspace_;
+};
+
+}  // namespace cbfstl::qp

@@ -1,0 +1,63 @@
+#include "cbfstl/cbf/stl_barrier.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "cbfstl/error.hpp"
+#include "model/format.hpp"
+
+namespace cbfstl::cbf {
+
+using model::internal::format_number;
+
+void ReachGoalBarrierSettings::validate() const {
+  if (!goal.allFinite()) {
+    throw Error("reach_goal.goal = (" + format_number(goal.x()) + ", " + format_number(goal.y()) +
+                "): must be finite");
+  }
+  if (!(std::isfinite(epsilon) && epsilon > 0.0)) {
+    throw Error("reach_goal.epsilon = " + format_number(epsilon) + ": must be > 0");
+  }
+  if (!std::isfinite(gamma0)) {
+    throw Error("reach_goal.gamma0 = " + format_number(gamma0) + ": must be finite");
+  }
+  if (!(gamma_inf > gamma0 && gamma_inf < epsilon)) {
+    throw Error("reach_goal.gamma_inf = " + format_number(gamma_inf) +
+                ": must be in (gamma0, epsilon) = (" + format_number(gamma0) + ", " +
+                format_number(epsilon) + ")");
+  }
+  if (!(std::isfinite(rate) && rate > 0.0)) {
+    throw Error("reach_goal.rate = " + format_number(rate) + ": must be > 0");
+  }
+  if (std::isnan(deadline)) {
+    throw Error("reach_goal.deadline = " + format_number(deadline) + ": must be a number");
+  }
+}
+
+ReachGoalBarrier::ReachGoalBarrier(const ReachGoalBarrierSettings& settings) : settings_(settings) {
+  settings_.validate();
+}
+
+bool ReachGoalBarrier::evaluate(const model::State& x, double t, BarrierSample& out) noexcept {
+  if (t > settings_.deadline) return false;
+  const Eigen::Vector2d offset = x.head<2>() - settings_.goal;
+  const double distance = offset.norm();
+  const double decay = (settings_.gamma0 - settings_.gamma_inf) * std::exp(-settings_.rate * t);
+  const double gamma = decay + settings_.gamma_inf;
+  out.h = settings_.epsilon - distance - gamma;
+  // ||p - goal|| is not differentiable at the goal; 0 is a subgradient of the concave B there.
+  if (distance > 0.0) {
+    out.dh_dx << -offset.x() / distance, -offset.y() / distance, 0.0;
+  } else {
+    out.dh_dx.setZero();
+  }
+  out.dh_dt = settings_.rate * decay;  // -dgamma/dt
+  return true;
+}
+
+int StlBarrierTerm::write(const TermInput& input, std::span<BarrierSample> out) const noexcept {
+  if (provider_ == nullptr || out.empty()) return 0;
+  return provider_->evaluate(input.x, input.t, out[0]) ? 1 : 0;
+}
+
+}  // namespace cbfstl::cbf

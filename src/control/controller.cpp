@@ -1,0 +1,259 @@
+#include "cbfstl/control/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cbfstl/cbf/speed_cap.hpp"
+
+namespace cbfstl::control {
+namespace {
+
+/// A slack below this counts as zero: the row was met without relaxation.
+constexpr double kSlackTolerance = 1e-9;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+bool finite2(const Eigen::Vector2d& v) noexcept {
+  return std::isfinite(v.x()) && std::isfinite(v.y());
+}
+
+bool finite_sample(const cbf::BarrierSample& s) noexcept {
+  return std::isfinite(s.h) && std::isfinite(s.dh_dt) && s.dh_dx.allFinite();
+}
+
+int max_term_rows(const cbf::ObstacleTerm& obstacles, const cbf::PeopleTerm& people,
+                  const cbf::FieldOfViewTerm& fov, const cbf::StlBarrierTerm& stl) {
+  return std::max({obstacles.max_rows(), people.max_rows(), fov.max_rows(), stl.max_rows()});
+}
+
+}  // namespace
+
+Controller::Controller(const model::RobotModel& model, cbf::StaticObstacles obstacles,
+                       const ControllerSettings& settings)
+    : model_(model),
+      settings_((settings.validate(), settings)),
+      obstacle_term_(std::move(obstacles), settings.obstacles),
+      people_term_(settings.people),
+      fov_term_(settings.fov),
+      num_inputs_(model.num_inputs()),
+      stl_slack_column_(num_inputs_),
+      fov_slack_column_(num_inputs_ + 1),
+      problem_(qp::Capacity{num_inputs_ + 2,
+                            obstacle_term_.max_rows() + people_term_.max_rows() +
+                                fov_term_.max_rows() + stl_term_.max_rows(),
+                            1}),
+      qp_result_(problem_.capacity()),
+      solver_(problem_.capacity(), settings.solver) {
+  samples_.resize(
+      static_cast<std::size_t>(max_term_rows(obstacle_term_, people_term_, fov_term_, stl_term_)));
+  row_origin_.resize(static_cast<std::size_t>(problem_.capacity().max_rows));
+  people_buffer_.resize(static_cast<std::size_t>(settings.people.max_people));
+  people_order_.resize(static_cast<std::size_t>(settings.people.max_people));
+  g_.resize(model::kStateSize, num_inputs_);
+}
+
+void Controller::set_stl_barrier(cbf::BarrierProvider* provider) noexcept {
+  stl_term_.set_provider(provider);
+}
+
+bool Controller::validate_observation(const Observation& obs) const noexcept {
+  if (!std::isfinite(obs.time) || !obs.state.allFinite()) return false;
+  if (obs.user && !(finite2(obs.user->position) && finite2(obs.user->velocity))) return false;
+  for (const cbf::Person& p : obs.people) {
+    if (!(finite2(p.position) && finite2(p.velocity) && std::isfinite(p.radius) &&
+          p.radius >= 0.0)) {
+      return false;
+    }
+  }
+  if (obs.nominal && (obs.nominal->size() != num_inputs_ || !obs.nominal->allFinite())) {
+    return false;
+  }
+  return true;
+}
+
+std::span<const cbf::Person> Controller::nearest_people(const Observation& obs,
+                                                        int& dropped) noexcept {
+  const std::size_t capacity = people_buffer_.size();
+  dropped = 0;
+  if (obs.people.size() <= capacity) return obs.people;
+
+  // Keep the `capacity` nearest people: a max-heap on squared distance over preallocated
+  // storage, so the farthest kept person is always at the front and nothing allocates.
+  const Eigen::Vector2d p = obs.state.head<2>();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < obs.people.size(); ++i) {
+    const double d2 = (obs.people[i].position - p).squaredNorm();
+    if (kept < capacity) {
+      people_order_[kept++] = {d2, static_cast<int>(i)};
+      std::push_heap(people_order_.begin(), people_order_.begin() + static_cast<long>(kept));
+    } else if (d2 < people_order_.front().first) {
+      std::pop_heap(people_order_.begin(), people_order_.end());
+      people_order_.back() = {d2, static_cast<int>(i)};
+      std::push_heap(people_order_.begin(), people_order_.end());
+    }
+  }
+  for (std::size_t k = 0; k < capacity; ++k) {
+    people_buffer_[k] = obs.people[static_cast<std::size_t>(people_order_[k].second)];
+  }
+  dropped = static_cast<int>(obs.people.size() - capacity);
+  return {people_buffer_.data(), capacity};
+}
+
+void Controller::build_cost(const Observation& obs) noexcept {
+  const int n = problem_.num_variables();
+  problem_.H.setZero(n, n);
+  problem_.f.setZero(n);
+  // u^T Q u = 1/2 u^T (2Q) u; tracking adds w ||u - u_nom||^2.
+  const bool track = obs.nominal.has_value() && settings_.nominal_weight > 0.0;
+  const double input_curvature =
+      2.0 * (settings_.input_weight + (track ? settings_.nominal_weight : 0.0));
+  for (int i = 0; i < num_inputs_; ++i) problem_.H(i, i) = input_curvature;
+  if (track) problem_.f.head(num_inputs_) = -2.0 * settings_.nominal_weight * (*obs.nominal);
+  problem_.H(stl_slack_column_, stl_slack_column_) = 2.0 * settings_.stl_slack_quadratic_weight;
+  problem_.H(fov_slack_column_, fov_slack_column_) = 2.0 * settings_.fov_slack_quadratic_weight;
+  problem_.f(stl_slack_column_) = settings_.stl_slack_linear_weight;
+  problem_.f(fov_slack_column_) = settings_.fov_slack_linear_weight;
+}
+
+double Controller::max_yaw_rate() const noexcept {
+  double omega = 0.0;
+  for (int i = 0; i < num_inputs_; ++i) {
+    const double limit = std::max(std::abs(problem_.lower(i)), std::abs(problem_.upper(i)));
+    omega += std::abs(g_(2, i)) * limit;
+  }
+  return omega;
+}
+
+bool Controller::add_term_rows(const cbf::BarrierTerm& term, TermKind kind,
+                               const cbf::TermInput& input, double gain, int slack_column,
+                               StepResult& result) noexcept {
+  // Hard rows (no slack) get the sampled-data margin; see ControllerSettings::sampling_period.
+  const double arc_dip_rate =
+      slack_column < 0 && settings_.sampling_period > 0.0
+          ? 0.5 * max_yaw_rate() * settings_.max_speed * settings_.sampling_period
+          : 0.0;
+  const int written = term.write(input, std::span<cbf::BarrierSample>(samples_));
+  TermReport& report = result.terms[static_cast<int>(kind)];
+  report.rows = written;
+  for (int k = 0; k < written; ++k) {
+    const cbf::BarrierSample& s = samples_[static_cast<std::size_t>(k)];
+    if (!finite_sample(s)) return false;
+    report.min_barrier = std::min(report.min_barrier, s.h);
+    // dh/dx (f + g u) + dh/dt >= -k h   <=>   (dh/dx g) u >= -k h - dh/dx f - dh/dt
+    const int r = problem_.num_rows();
+    problem_.set_num_rows(r + 1);
+    auto row = problem_.A.row(r);
+    row.setZero();
+    row.head(num_inputs_).noalias() = s.dh_dx * g_;
+    if (slack_column >= 0) row(slack_column) = 1.0;
+    const double margin = arc_dip_rate * s.dh_dx.head<2>().norm();
+    problem_.b(r) = -gain * s.h - s.dh_dx.dot(drift_) - s.dh_dt + margin;
+    row_origin_[static_cast<std::size_t>(r)] = {kind, k};
+  }
+  if (slack_column >= 0 && written > 0) problem_.upper(slack_column) = kInfinity;
+  return true;
+}
+
+void Controller::fail(StepStatus status, StepResult& result) noexcept {
+  result.status = status;
+  result.input.setZero(num_inputs_);
+  result.twist.setZero();
+  result.planar_speed = 0.0;
+  result.stl_slack = 0.0;
+  result.fov_slack = 0.0;
+  result.num_active = 0;
+}
+
+void Controller::step(const Observation& obs, StepResult& result) noexcept {
+  result.terms = {};
+  result.num_active = 0;
+  result.iterations = 0;
+  result.people_dropped = 0;
+  result.qp_status = qp::Status::kInvalidInput;
+  if (!validate_observation(obs)) return fail(StepStatus::kInvalidInput, result);
+
+  const model::State& x = obs.state;
+  model_.input_matrix(x, g_);
+  drift_ = model_.drift(x);
+
+  problem_.clear_constraints();
+  build_cost(obs);
+  cbf::write_input_box(model_, problem_.lower, problem_.upper);
+  // A slack column is pinned to 0 until its term writes a row.
+  for (int column : {stl_slack_column_, fov_slack_column_}) {
+    problem_.lower(column) = 0.0;
+    problem_.upper(column) = 0.0;
+  }
+  cbf::write_speed_cap(g_, settings_.max_speed, problem_.num_variables(), problem_.cones[0]);
+  problem_.set_num_cones(1);
+
+  int dropped = 0;
+  const cbf::User* user = obs.user ? &*obs.user : nullptr;
+  const cbf::TermInput input{x, obs.time, nearest_people(obs, dropped), user};
+  result.people_dropped = dropped;
+
+  const bool rows_ok =
+      add_term_rows(obstacle_term_, TermKind::kObstacles, input, settings_.obstacle_gain, -1,
+                    result) &&
+      add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain, -1, result) &&
+      (!settings_.enable_fov || add_term_rows(fov_term_, TermKind::kFieldOfView, input,
+                                              settings_.fov_gain, fov_slack_column_, result)) &&
+      add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_,
+                    result);
+  if (!rows_ok) return fail(StepStatus::kInvalidInput, result);
+
+  const qp::Status qp_status = solver_.solve(problem_, qp_result_);
+  result.qp_status = qp_status;
+  result.iterations = qp_result_.iterations;
+  switch (qp_status) {
+    case qp::Status::kSolved:
+    case qp::Status::kInfeasible:
+      fill_result(x, result);
+      if (qp_status == qp::Status::kInfeasible) {
+        result.status = StepStatus::kInfeasible;
+      } else {
+        const bool relaxed =
+            result.stl_slack > kSlackTolerance || result.fov_slack > kSlackTolerance;
+        result.status = relaxed ? StepStatus::kRelaxed : StepStatus::kSolved;
+      }
+      return;
+    case qp::Status::kIterationLimit:
+      return fail(StepStatus::kSolverFailure, result);
+    case qp::Status::kInvalidInput:
+      return fail(StepStatus::kInvalidInput, result);
+  }
+}
+
+void Controller::fill_result(const model::State& x, StepResult& result) noexcept {
+  const qp::Vector& u = qp_result_.u;
+  result.input = u.head(num_inputs_);
+  result.stl_slack = std::max(0.0, u(stl_slack_column_));
+  result.fov_slack = std::max(0.0, u(fov_slack_column_));
+  result.twist = model_.body_twist(x, result.input);
+  result.planar_speed = cbf::planar_speed(g_, result.input);
+
+  result.num_active = 0;
+  for (int k = 0; k < qp_result_.num_active; ++k) {
+    const qp::ActiveConstraint& c = qp_result_.active[static_cast<std::size_t>(k)];
+    ActiveRow row;
+    switch (c.kind) {
+      case qp::ConstraintKind::kRow: {
+        const RowOrigin& origin = row_origin_[static_cast<std::size_t>(c.index)];
+        row = {ActiveRow::Kind::kTermRow, origin.term, origin.index};
+        break;
+      }
+      case qp::ConstraintKind::kLower:
+      case qp::ConstraintKind::kUpper:
+        row.kind =
+            c.index < num_inputs_ ? ActiveRow::Kind::kInputBound : ActiveRow::Kind::kSlackBound;
+        row.index = c.index;
+        break;
+      case qp::ConstraintKind::kCone:
+        row.kind = ActiveRow::Kind::kSpeedCap;
+        break;
+    }
+    result.active[static_cast<std::size_t>(result.num_active++)] = row;
+  }
+}
+
+}  // namespace cbfstl::control

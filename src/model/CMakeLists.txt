@@ -1,0 +1,1 @@
+cbfstl_add_module(model SOURCES robot_model.cpp omni3.cpp single_integrator.cpp DEPS Eigen3::Eigen)

@@ -1,0 +1,79 @@
+// Proves the control step allocates nothing: global operator new is counted across 10,000
+// steps after a warm-up, with obstacles, people, the user, the FOV rows and an STL barrier.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "cbfstl/control/controller.hpp"
+#include "cbfstl/model/omni3.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace cbfstl {
+namespace {
+
+TEST(ControlAllocation, StepAllocatesNothingAfterWarmUp) {
+  const model::Omni3 robot;
+  cbf::StaticObstacles world;
+  world.discs.push_back({Eigen::Vector2d(3.0, 0.5), 0.4});
+  world.segments.push_back({Eigen::Vector2d(-5.0, 2.5), Eigen::Vector2d(10.0, 2.5)});
+  world.polygons.push_back(cbf::ConvexPolygon{
+      {Eigen::Vector2d(5.0, -2.0), Eigen::Vector2d(6.0, -2.0), Eigen::Vector2d(5.5, -1.0)}});
+  control::ControllerSettings settings;
+  settings.sampling_period = 0.02;
+  settings.people.max_people = 4;  // 6 people below: the nearest-people path runs too
+  control::Controller controller(robot, world, settings);
+  cbf::ReachGoalBarrierSettings goal;
+  goal.goal = Eigen::Vector2d(8.0, 0.0);
+  goal.gamma0 = -9.0;
+  cbf::ReachGoalBarrier barrier(goal);
+  controller.set_stl_barrier(&barrier);
+
+  std::vector<cbf::Person> people;
+  for (int j = 0; j < 6; ++j) {
+    people.push_back({Eigen::Vector2d(2.0 + j, -1.5 + 0.5 * j), Eigen::Vector2d(0.0, 0.3)});
+  }
+  control::Observation obs;
+  obs.user = cbf::User{Eigen::Vector2d(-1.2, 0.0), Eigen::Vector2d(0.2, 0.0)};
+  obs.people = people;
+  control::StepResult result;
+
+  auto run = [&](int steps) {
+    for (int k = 0; k < steps; ++k) {
+      obs.time = 0.02 * k;
+      obs.state = model::State(0.01 * k, 0.001 * k, 0.0005 * k);
+      obs.user->position.x() = obs.state.x() - 1.2;
+      controller.step(obs, result);
+    }
+  };
+  run(100);  // warm-up
+  const long before = g_allocations.load();
+  run(10000);
+  const long after = g_allocations.load();
+  EXPECT_EQ(after - before, 0) << "operator new called during control steps";
+  EXPECT_TRUE(result.input.allFinite());
+
+  // The counter itself works (a test that cannot fail proves nothing).
+  auto* probe = new std::vector<int>(8);
+  EXPECT_GT(g_allocations.load(), after);
+  delete probe;
+}
+
+}  // namespace
+}  // namespace cbfstl

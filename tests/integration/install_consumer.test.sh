@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the build tree into a temporary prefix and builds + runs a consumer project that
+# finds it with find_package(cbfstl). Arguments: BUILD_DIR SOURCE_DIR.
+set -euo pipefail
+build=$1
+source=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+cache() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt"; }
+compiler=$(cache CMAKE_CXX_COMPILER)
+sanitize=$(cache CBFSTL_SANITIZE)
+flags=""
+[ -n "$sanitize" ] && flags="-fsanitize=${sanitize//;/,}"
+
+cmake -S "$source/tests/consumer" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+cmake --build "$work/build" >/dev/null
+output=$("$work/build/consumer")
+echo "$output"
+[ "$output" = "cbfstl 0.1.0: solved" ]

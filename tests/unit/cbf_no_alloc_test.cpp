@@ -1,0 +1,164 @@
+// The per-step functions of cbf and model must not allocate: count every global operator new
+// while they run.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "cbfstl/cbf/field_of_view.hpp"
+#include "cbfstl/cbf/obstacles.hpp"
+#include "cbfstl/cbf/people.hpp"
+#include "cbfstl/cbf/speed_cap.hpp"
+#include "cbfstl/cbf/stl_barrier.hpp"
+#include "cbfstl/model/omni3.hpp"
+#include "cbfstl/model/single_integrator.hpp"
+
+namespace {
+
+std::atomic<bool> g_counting{false};
+std::atomic<int> g_allocations{0};
+
+void* counted_allocation(std::size_t size) {
+  if (g_counting.load()) g_allocations.fetch_add(1);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+
+void* counted_aligned_allocation(std::size_t size, std::align_val_t align) {
+  if (g_counting.load()) g_allocations.fetch_add(1);
+  const auto a = static_cast<std::size_t>(align);
+  // aligned_alloc needs a size that is a multiple of the alignment.
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+
+// Counts allocations in its lifetime.
+class AllocationCounter {
+ public:
+  AllocationCounter() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~AllocationCounter() { g_counting = false; }
+  AllocationCounter(const AllocationCounter&) = delete;
+  AllocationCounter& operator=(const AllocationCounter&) = delete;
+  [[nodiscard]] int count() const { return g_allocations.load(); }
+};
+
+}  // namespace
+
+void* operator new(std::size_t size) { return counted_allocation(size); }
+void* operator new[](std::size_t size) { return counted_allocation(size); }
+void* operator new(std::size_t size, std::align_val_t align) {
+  return counted_aligned_allocation(size, align);
+}
+void* operator new[](std::size_t size, std::align_val_t align) {
+  return counted_aligned_allocation(size, align);
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return counted_allocation(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return counted_allocation(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace cbfstl::cbf {
+namespace {
+
+TEST(NoAllocation, CounterSeesAllocations) {
+  // The counter itself works, so a zero below means something.
+  int count = 0;
+  {
+    const AllocationCounter counter;
+    std::vector<int> v(10);
+    // Keep the compiler from eliding the allocation.
+    asm volatile("" : : "g"(v.data()) : "memory");
+    count = counter.count();
+  }
+  EXPECT_EQ(count, 1);
+}
+
+TEST(NoAllocation, TermWritesAndModelsAllocateNothing) {
+  StaticObstacles obstacles;
+  obstacles.discs.push_back({{3.0, 0.0}, 0.5});
+  obstacles.segments.push_back({{-2.0, -2.0}, {2.0, -2.0}});
+  obstacles.polygons.push_back(ConvexPolygon{{{4.0, 4.0}, {6.0, 4.0}, {5.0, 6.0}}});
+  const ObstacleTerm obstacle_term(obstacles);
+  PeopleTermSettings people_settings;
+  people_settings.max_people = 8;
+  const PeopleTerm people_term(people_settings);
+  const FieldOfViewTerm fov_term;
+  ReachGoalBarrierSettings goal;
+  goal.goal = {5.0, 5.0};
+  ReachGoalBarrier reach(goal);
+  const StlBarrierTerm stl_term(&reach);
+  const std::array<const BarrierTerm*, 4> terms{&obstacle_term, &people_term, &fov_term, &stl_term};
+  const model::Omni3 omni;
+  const model::SingleIntegrator integrator;
+  const std::array<const model::RobotModel*, 2> models{&omni, &integrator};
+
+  std::vector<Person> people(10, Person{{1.0, 1.0}, {0.1, 0.0}, 0.3});
+  const User user{{-1.5, 0.2}, {0.3, 0.1}};
+  std::vector<BarrierSample> out(64);
+  qp::Cone cone;
+  qp::Vector lower = qp::Vector::Zero(5);
+  qp::Vector upper = qp::Vector::Zero(5);
+  model::InputMatrix g;
+  model::Input u = model::Input::Constant(3, 1.5);
+  double sink = 0.0;
+  int rows = 0;
+
+  int count = 0;
+  {
+    const AllocationCounter counter;
+    for (int step = 0; step < 200; ++step) {
+      TermInput input;
+      input.x << 0.01 * step, -0.02 * step, 0.05 * step;
+      input.t = 0.02 * step;
+      input.people = people;
+      input.user = &user;
+      for (const BarrierTerm* term : terms) rows += term->write(input, out);
+      sink += signed_distance(input.x.head<2>(), obstacles.polygons[0]).distance;
+      for (const model::RobotModel* model : models) {
+        model->input_matrix(input.x, g);
+        sink += model->state_derivative(input.x, u).sum() + model->body_twist(input.x, u).sum();
+        sink += planar_speed(g, u);
+        write_speed_cap(g, 1.0, 5, cone);
+        write_input_box(*model, lower, upper);
+      }
+      sink += FieldOfViewTerm::relative_velocity(input.x, user.position, user.velocity,
+                                                 omni.forward(u.head<3>()))
+                  .sum();
+      sink += omni.inverse(model::Twist(0.1, 0.2, 0.3)).sum();
+    }
+    count = counter.count();
+  }
+  EXPECT_EQ(count, 0);
+  // 3 obstacle rows + 8 people (capacity) + the user + 4 fov + 1 stl per step.
+  EXPECT_EQ(rows, 200 * 17);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+}  // namespace cbfstl::cbf

@@ -1,18 +1,42 @@
 # Every tests/<kind>/<name>_test.cpp becomes one executable and one ctest test, <kind>.<name>,
-# labelled <kind>. Files in tests/support/ form a helper library every test links.
+# labelled <kind>.
 find_package(GTest REQUIRED)
 set(CBFSTL_TEST_GLOB "*" CACHE STRING "Test files to build, as a glob on the file stem")
 
-file(GLOB _support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(cbfstl_test_support STATIC ${_support_sources}
-            ${CMAKE_CURRENT_SOURCE_DIR}/support/empty.cpp)
-target_include_directories(cbfstl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                                                      ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(cbfstl_test_support PUBLIC cbfstl::cbfstl GTest::gtest GTest::gmock
-                                          PRIVATE cbfstl_warnings)
-target_compile_definitions(cbfstl_test_support PUBLIC
+# tests/support/<module>_*.cpp form one helper library per module, cbfstl_test_support_<module>;
+# a test tests/<kind>/<module>_<name>_test.cpp links its module's helpers only, so one module's
+# helpers never break another module's tests.
+add_library(cbfstl_test_support INTERFACE)
+target_include_directories(cbfstl_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                         ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(cbfstl_test_support INTERFACE cbfstl::cbfstl GTest::gtest GTest::gmock)
+target_compile_definitions(cbfstl_test_support INTERFACE
   CBFSTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CBFSTL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+file(GLOB _support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+set(_support_modules "")
+foreach(source IN LISTS _support_sources)
+  get_filename_component(stem ${source} NAME_WE)
+  string(REGEX MATCH "^[a-z0-9]+" module ${stem})
+  list(APPEND _support_modules ${module})
+  list(APPEND _support_sources_${module} ${source})
+endforeach()
+list(REMOVE_DUPLICATES _support_modules)
+foreach(module IN LISTS _support_modules)
+  add_library(cbfstl_test_support_${module} STATIC ${_support_sources_${module}})
+  target_link_libraries(cbfstl_test_support_${module} PUBLIC cbfstl_test_support
+                                                      PRIVATE cbfstl_warnings)
+endforeach()
+
+function(cbfstl_link_test_support target stem)
+  string(REGEX MATCH "^[a-z0-9]+" module ${stem})
+  if(TARGET cbfstl_test_support_${module})
+    target_link_libraries(${target} PRIVATE cbfstl_test_support_${module})
+  else()
+    target_link_libraries(${target} PRIVATE cbfstl_test_support)
+  endif()
+endfunction()
 
 foreach(kind unit property reference integration)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${CBFSTL_TEST_GLOB}_test.cpp)
@@ -21,7 +45,8 @@ foreach(kind unit property reference integration)
     string(REGEX REPLACE "_test$" "" name ${stem})
     set(target test_${kind}_${name})
     add_executable(${target} ${source})
-    target_link_libraries(${target} PRIVATE cbfstl_test_support GTest::gtest_main cbfstl_warnings)
+    target_link_libraries(${target} PRIVATE GTest::gtest_main cbfstl_warnings)
+    cbfstl_link_test_support(${target} ${stem})
     add_test(NAME ${kind}.${name} COMMAND ${target})
     set_tests_properties(${kind}.${name} PROPERTIES LABELS ${kind} TIMEOUT 900)
   endforeach()

@@ -18,4 +18,8 @@
 #include "cbfstl/qp/problem.hpp"
 #include "cbfstl/qp/result.hpp"
 #include "cbfstl/qp/solver.hpp"
+#include "cbfstl/stl/formula.hpp"
+#include "cbfstl/stl/monitor.hpp"
+#include "cbfstl/stl/online_monitor.hpp"
+#include "cbfstl/stl/parser.hpp"
 #include "cbfstl/version.hpp"

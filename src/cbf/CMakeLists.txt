@@ -1,3 +1,4 @@
 cbfstl_add_module(cbf
   SOURCES obstacles.cpp people.cpp field_of_view.cpp stl_barrier.cpp speed_cap.cpp
-  DEPS cbfstl::model cbfstl::qp)
+          spec_barrier.cpp
+  DEPS cbfstl::model cbfstl::qp cbfstl::stl)

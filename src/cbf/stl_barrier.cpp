@@ -38,7 +38,12 @@ ReachGoalBarrier::ReachGoalBarrier(const ReachGoalBarrierSettings& settings) : s
   settings_.validate();
 }
 
-bool ReachGoalBarrier::evaluate(const model::State& x, double t, BarrierSample& out) noexcept {
+bool ReachGoalBarrier::evaluate(const TermInput& input, BarrierSample& out) noexcept {
+  return evaluate_at(input.x, input.t, out);
+}
+
+bool ReachGoalBarrier::evaluate_at(const model::State& x, double t,
+                                   BarrierSample& out) const noexcept {
   if (t > settings_.deadline) return false;
   const Eigen::Vector2d offset = x.head<2>() - settings_.goal;
   const double distance = offset.norm();
@@ -57,7 +62,7 @@ bool ReachGoalBarrier::evaluate(const model::State& x, double t, BarrierSample& 
 
 int StlBarrierTerm::write(const TermInput& input, std::span<BarrierSample> out) const noexcept {
   if (provider_ == nullptr || out.empty()) return 0;
-  return provider_->evaluate(input.x, input.t, out[0]) ? 1 : 0;
+  return provider_->evaluate(input, out[0]) ? 1 : 0;
 }
 
 }  // namespace cbfstl::cbf

@@ -29,7 +29,7 @@ TEST(ReachGoalBarrier, HandComputedValues) {
   ReachGoalBarrier barrier(goal_at_3_4());
   BarrierSample s;
   // t = 0: gamma = gamma0 = -10, ||p - goal|| = 5: B = 0.3 - 5 + 10.
-  ASSERT_TRUE(barrier.evaluate(model::State(0.0, 0.0, 1.0), 0.0, s));
+  ASSERT_TRUE(barrier.evaluate_at(model::State(0.0, 0.0, 1.0), 0.0, s));
   EXPECT_NEAR(s.h, 5.3, kTol);
   // Moving towards the goal raises B: dB/dp = (goal - p) / ||goal - p||.
   EXPECT_NEAR(s.dh_dx(0), 0.6, kTol);
@@ -38,22 +38,22 @@ TEST(ReachGoalBarrier, HandComputedValues) {
   // dB/dt = -dgamma/dt = l (gamma0 - gamma_inf) = 0.3 * -10.2.
   EXPECT_NEAR(s.dh_dt, -3.06, kTol);
   // t = ln 2 / l: gamma = -10.2 / 2 + 0.2 = -4.9.
-  ASSERT_TRUE(barrier.evaluate(model::State(0.0, 0.0, 0.0), std::log(2.0) / 0.3, s));
+  ASSERT_TRUE(barrier.evaluate_at(model::State(0.0, 0.0, 0.0), std::log(2.0) / 0.3, s));
   EXPECT_NEAR(s.h, 0.2, kTol);
   EXPECT_NEAR(s.dh_dt, -1.53, kTol);
   // At the goal the norm has no gradient: subgradient 0.
-  ASSERT_TRUE(barrier.evaluate(model::State(3.0, 4.0, 0.0), 0.0, s));
+  ASSERT_TRUE(barrier.evaluate_at(model::State(3.0, 4.0, 0.0), 0.0, s));
   EXPECT_NEAR(s.h, 10.3, kTol);
   EXPECT_TRUE(s.dh_dx.isZero());
   // Past the deadline the task is off.
-  EXPECT_TRUE(barrier.evaluate(model::State::Zero(), 20.0, s));
-  EXPECT_FALSE(barrier.evaluate(model::State::Zero(), 20.001, s));
+  EXPECT_TRUE(barrier.evaluate_at(model::State::Zero(), 20.0, s));
+  EXPECT_FALSE(barrier.evaluate_at(model::State::Zero(), 20.001, s));
 }
 
 class FixedProvider final : public BarrierProvider {
  public:
-  bool evaluate(const model::State& x, double t, BarrierSample& out) noexcept override {
-    out.h = x(0) + t;
+  bool evaluate(const TermInput& input, BarrierSample& out) noexcept override {
+    out.h = input.x(0) + input.t;
     out.dh_dx = Eigen::RowVector3d(1.0, 2.0, 3.0);
     out.dh_dt = 1.0;
     return active;

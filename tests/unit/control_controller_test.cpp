@@ -23,7 +23,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 class FixedBarrier final : public cbf::BarrierProvider {
  public:
   explicit FixedBarrier(cbf::BarrierSample sample) : sample_(sample) {}
-  bool evaluate(const model::State&, double, cbf::BarrierSample& out) noexcept override {
+  bool evaluate(const cbf::TermInput&, cbf::BarrierSample& out) noexcept override {
     out = sample_;
     return true;
   }

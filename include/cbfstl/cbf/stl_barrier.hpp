@@ -9,11 +9,14 @@
 namespace cbfstl::cbf {
 
 /// Supplies B(x, t) with dB/dx and dB/dt. evaluate() must be noexcept and allocation-free.
+/// It sees the whole step input, because predicates may refer to moving references (the
+/// user's position enters B, and its velocity enters dB/dt).
 class BarrierProvider {
  public:
   virtual ~BarrierProvider() = default;
-  /// B, dB/dx, dB/dt at (x, t). Returns false when no task is active (no row is written).
-  virtual bool evaluate(const model::State& x, double t, BarrierSample& out) noexcept = 0;
+  /// B, dB/dx, dB/dt at (input.x, input.t). Returns false when no task is active (then no
+  /// row is written).
+  virtual bool evaluate(const TermInput& input, BarrierSample& out) noexcept = 0;
 };
 
 /// A reach-goal barrier in the style of Lindemann & Dimarogonas, useful for tests and
@@ -34,7 +37,9 @@ struct ReachGoalBarrierSettings {
 class ReachGoalBarrier final : public BarrierProvider {
  public:
   explicit ReachGoalBarrier(const ReachGoalBarrierSettings& settings);
-  bool evaluate(const model::State& x, double t, BarrierSample& out) noexcept override;
+  bool evaluate(const TermInput& input, BarrierSample& out) noexcept override;
+  /// The same at an explicit state and time.
+  bool evaluate_at(const model::State& x, double t, BarrierSample& out) const noexcept;
   [[nodiscard]] const ReachGoalBarrierSettings& settings() const noexcept { return settings_; }
 
  private:

@@ -19,7 +19,8 @@ inline constexpr int kMaxConeSize = 3;   ///< rows of each cone's C
 inline constexpr int kMaxCones = 2;      ///< cones per problem
 
 using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxVariables, 1>;
-using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxVariables, kMaxVariables>;
+using Matrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxVariables, kMaxVariables>;
 /// Linear rows, one constraint per row; storage is allocated once at construction.
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
@@ -60,12 +61,12 @@ class Problem {
   /// Removes all rows and cones and opens the box; keeps H and f.
   void clear_constraints() noexcept;
 
-  Matrix H;           ///< n x n, symmetric positive definite
-  Vector f;           ///< n
-  RowMatrix A;        ///< max_rows x n; the first num_rows() rows are used
-  Eigen::VectorXd b;  ///< max_rows; the first num_rows() entries are used
-  Vector lower;       ///< n, may be -infinity
-  Vector upper;       ///< n, may be +infinity
+  Matrix H;                           ///< n x n, symmetric positive definite
+  Vector f;                           ///< n
+  RowMatrix A;                        ///< max_rows x n; the first num_rows() rows are used
+  Eigen::VectorXd b;                  ///< max_rows; the first num_rows() entries are used
+  Vector lower;                       ///< n, may be -infinity
+  Vector upper;                       ///< n, may be +infinity
   std::array<Cone, kMaxCones> cones;  ///< the first num_cones() are used; C is cone_size x n
 
  private:

@@ -14,9 +14,11 @@
 namespace cbfstl::qp {
 
 struct SolverSettings {
-  /// Limit on active-set changes plus cone Newton steps per solve.
+  /// Limit on active-set changes plus cone Newton steps per QP solve (an infeasible problem
+  /// runs several QP solves, each with this limit), >= 1.
   int max_iterations = 200;
-  /// Feasibility tolerance on scaled constraint violation.
+  /// Feasibility tolerance on scaled constraint violation, relative: constraint i counts as
+  /// satisfied when its scaled slack is >= -tol (1 + |scaled rhs_i|); in (0, 1e-3].
   double feasibility_tolerance = 1e-10;
   /// Start from the previous solve's active set (when the problem shape is unchanged).
   bool warm_start = true;
@@ -35,11 +37,13 @@ class Solver {
   Solver(const Solver&) = delete;
   Solver& operator=(const Solver&) = delete;
 
-  /// Solves `problem` (whose capacity must not exceed this solver's) into `result`.
-  /// Never throws, never allocates. Infeasible constraints give Status::kInfeasible with
-  /// result.u the least-violation point: the u within the box and the cones that minimises
-  /// the largest scaled row violation max_i (b_i - a_i u) / ||a_i||, ties broken by the
-  /// objective.
+  /// Solves `problem` (whose capacity must not exceed this solver's) into `result` (built for
+  /// at least problem.num_rows() rows). Never throws, never allocates. Infeasible constraints
+  /// give Status::kInfeasible with result.u the least-violation point: the u within the box
+  /// and the cones that minimises the largest scaled row violation max_i (b_i - a_i u) /
+  /// ||a_i|| over the non-zero rows, ties broken by the objective (a zero row a_i = 0 is
+  /// satisfied iff b_i <= 0 and cannot be influenced). When the box and the cones alone
+  /// are empty, u is the box-clamped last iterate and primal_residual its violation.
   Status solve(const Problem& problem, Result& result) noexcept;
 
   /// Forgets the warm start.

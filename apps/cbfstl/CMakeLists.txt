@@ -1,0 +1,10 @@
+# The cbfstl command-line tool: a thin main over the library; one file per subcommand.
+# (Target cbfstl_cli, binary `cbfstl`: the name cbfstl is the umbrella library.)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_executable(cbfstl_cli main.cpp monitor_command.cpp validate_command.cpp)
+set_target_properties(cbfstl_cli PROPERTIES OUTPUT_NAME cbfstl)
+target_link_libraries(cbfstl_cli PRIVATE cbfstl::stl cbfstl::io CLI11::CLI11 fmt::fmt cbfstl_warnings)
+target_compile_definitions(cbfstl_cli PRIVATE CBFSTL_VERSION="${PROJECT_VERSION}")
+install(TARGETS cbfstl_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,108 @@
+#include "monitor_command.hpp"
+
+#include <fmt/core.h>
+#include <fmt/os.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "cbfstl/error.hpp"
+#include "cbfstl/stl/monitor.hpp"
+#include "cbfstl/stl/parser.hpp"
+#include "cbfstl/stl/trace_csv.hpp"
+
+namespace cbfstl::app {
+namespace {
+
+struct MonitorOptions {
+  std::string spec;
+  std::string trace;
+  std::string signal;
+};
+
+// --spec is a file when one exists at that path; otherwise the text itself, unless it looks
+// like a path (then a missing file is the likelier mistake).
+stl::Specification load_specification(const std::string& argument) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(argument, ec)) {
+    std::ifstream in(argument, std::ios::binary);
+    if (!in) throw Error(argument + ": cannot open specification file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return stl::parse_specification(text.str(), stl::Vocabulary(), argument);
+  }
+  const bool looks_like_path = argument.find('/') != std::string::npos ||
+                               (argument.size() > 4 && argument.ends_with(".stl"));
+  if (looks_like_path) throw Error(argument + ": no such specification file");
+  return stl::parse_specification(argument);
+}
+
+const char* verdict(double rho) { return rho > 0 ? "satisfied" : "violated"; }
+
+int run_monitor(const MonitorOptions& options) {
+  const stl::Specification spec = load_specification(options.spec);
+  const stl::Trace trace = stl::read_trace_csv(options.trace);
+  if (trace.empty()) throw Error(options.trace + ": the trace has no samples");
+  stl::OfflineMonitor monitor(spec.formula, trace.names(), &spec);
+  const std::vector<double> rho = [&] {
+    const auto signal = monitor.evaluate(trace);
+    return std::vector<double>(signal.begin(), signal.end());
+  }();
+
+  fmt::print("robustness at t = {}: {} ({})\n", trace.times()[0], rho[0], verdict(rho[0]));
+  const auto conjuncts = stl::top_level_conjuncts(spec.formula);
+  if (conjuncts.size() > 1) {
+    for (std::size_t k = 0; k < conjuncts.size(); ++k) {
+      const double r = stl::OfflineMonitor(*conjuncts[k], trace.names()).evaluate(trace)[0];
+      fmt::print("  conjunct {}: {} ({}): {}\n", k + 1, r, verdict(r),
+                 spec.text_of(conjuncts[k]->where));
+    }
+  }
+  if (!options.signal.empty()) {
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(std::fopen(options.signal.c_str(), "w"),
+                                                        &std::fclose);
+    if (!out) throw Error(options.signal + ": cannot write the robustness signal");
+    fmt::print(out.get(), "time,robustness\n");
+    for (std::size_t i = 0; i < rho.size(); ++i) {
+      fmt::print(out.get(), "{},{}\n", trace.times()[i], rho[i]);
+    }
+    if (std::fflush(out.get()) != 0) {
+      throw Error(options.signal + ": cannot write the robustness signal");
+    }
+  }
+  return rho[0] > 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void add_monitor_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<MonitorOptions>();
+  CLI::App* command =
+      app.add_subcommand("monitor",
+                         "Robustness of an STL specification over a trace. Exit code 0 = satisfied "
+                         "(robustness at the first sample > 0), 1 = violated, 2 = error.");
+  command
+      ->add_option("--spec", options->spec,
+                   "Specification: a file, or the text itself (docs/specification.md)")
+      ->required();
+  command
+      ->add_option("--trace", options->trace,
+                   "Trace CSV: a 'time' column [s] and one column per signal")
+      ->required();
+  command->add_option("--signal", options->signal,
+                      "Write the robustness signal here as CSV (time,robustness), one row per "
+                      "trace sample");
+  command->callback([options, &exit_code] {
+    try {
+      exit_code = run_monitor(*options);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "cbfstl monitor: error: {}\n", e.what());
+      exit_code = 2;
+    }
+  });
+}
+
+}  // namespace cbfstl::app

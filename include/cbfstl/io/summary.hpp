@@ -1,0 +1,122 @@
+#pragma once
+/// \file
+/// The verdict of a run: summary.json (keys in docs/outputs.md), the short text the CLI prints,
+/// and passed() = the exit code's rule. Robustness comes from the offline monitor on the run's
+/// own trace (to_stl_trace: the columns of trace.csv), evaluated when the specification's
+/// clock starts (the user's detection).
+
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "cbfstl/io/trace_csv_writer.hpp"
+#include "cbfstl/sim/metrics.hpp"
+#include "cbfstl/sim/trace.hpp"
+#include "cbfstl/stl/formula.hpp"
+#include "cbfstl/stl/parser.hpp"
+#include "cbfstl/version.hpp"
+
+namespace cbfstl::io {
+
+/// Relative tolerance of the speed check in passed(): max speed <= cap (1 + 1e-9), so that a
+/// speed the controller put exactly on the cap is not failed by rounding.
+inline constexpr double kSpeedCapTolerance = 1e-9;
+
+/// One task of the specification, to be monitored on its own.
+struct SummaryTask {
+  std::string name;      ///< one of the mission's task names (TaskEntry::name_index)
+  std::string source;    ///< the task's specification text, for the report
+  stl::Formula formula;  ///< the task as a formula over the trace's columns
+};
+
+/// What the summary needs besides the trace and the metrics.
+struct SummaryInput {
+  std::string scenario;  ///< the scenario's name
+  std::uint32_t seed = 0;
+  double speed_cap_mps = std::numeric_limits<double>::infinity();  ///< v_max [m/s]
+  /// The guiding phase [from, to] over which the metrics' in-view ratio was computed [s]
+  /// (sim::MetricsSettings::view_from, view_to); reported with the ratio.
+  double guiding_from_s = 0.0;
+  double guiding_to_s = std::numeric_limits<double>::infinity();
+  /// The whole specification (not owned; null: the run has none and counts as satisfied).
+  const stl::Specification* specification = nullptr;
+  std::vector<SummaryTask> tasks;
+  /// When the specification's clock starts [s], on the trace's time axis: the detection time
+  /// (detection_time(trace)). Robustness is rho(phi, t) at the first sample t >= spec_start
+  /// (within stl::kTimeTolerance). Unset (the user was never detected): the specification was
+  /// never started, so it is not satisfied and its robustness is undefined.
+  std::optional<double> spec_start;
+  /// The columns of the in-memory trace the specification is evaluated on (as trace.csv's).
+  TraceColumnsOptions columns;
+};
+
+/// A top-level conjunct of the specification (stl::top_level_conjuncts).
+struct ConjunctSummary {
+  std::string text;  ///< its source text
+  double robustness = std::numeric_limits<double>::quiet_NaN();
+  bool satisfied = false;  ///< robustness > 0
+};
+
+struct TaskSummary {
+  std::string name;
+  std::string source;
+  double robustness = std::numeric_limits<double>::quiet_NaN();  ///< of the task's formula
+  bool satisfied = false;                                        ///< robustness > 0
+  /// The time of the first record whose entry for this task is done [s], when the task is
+  /// satisfied; unset otherwise (not done, or done because it expired).
+  std::optional<double> completion_time_s;
+};
+
+struct RunSummary {
+  std::string scenario;
+  std::uint32_t seed = 0;
+  std::string version{kVersion};  ///< cbfstl's version
+  double duration_s = 0.0;        ///< last record's time - first record's time [s]
+
+  std::string specification;           ///< source text (empty: none)
+  std::optional<double> spec_start_s;  ///< time the robustness is evaluated at [s]
+  /// rho(phi, spec_start) (+inf without a specification, NaN if it never started).
+  double robustness = std::numeric_limits<double>::quiet_NaN();
+  bool satisfied = false;
+  std::vector<ConjunctSummary> conjuncts;
+  std::vector<TaskSummary> tasks;
+
+  double speed_cap_mps = std::numeric_limits<double>::infinity();  ///< [m/s]
+  double guiding_from_s = 0.0;                                     ///< [s]
+  double guiding_to_s = std::numeric_limits<double>::infinity();   ///< [s]
+  /// Clearances, collisions, speed, in-view ratio, controller statuses and step times.
+  sim::Metrics metrics;
+};
+
+/// The time of the first record with the user detected (the specification clock's start).
+[[nodiscard]] std::optional<double> detection_time(std::span<const sim::TraceRecord> trace);
+
+/// Monitors the specification and each conjunct and task on to_stl_trace(trace, task_names,
+/// input.columns), finds the tasks' completion times in the task entries, and gathers the
+/// rest. Throws cbfstl::Error if a formula names a column the trace does not have, or a task's
+/// name is not among `task_names`.
+[[nodiscard]] RunSummary summarize_run(const SummaryInput& input,
+                                       std::span<const sim::TraceRecord> trace,
+                                       std::span<const std::string> task_names,
+                                       const sim::Metrics& metrics);
+
+/// The run passed: the specification is satisfied, no step collided, the maximum speed is
+/// within the cap (kSpeedCapTolerance) and no step failed (invalid input or solver failure).
+[[nodiscard]] bool passed(const RunSummary& summary) noexcept;
+
+/// summary.json: keys in a fixed order, numbers finite or null (null: infinite or undefined),
+/// two-space indented, ending with a newline.
+[[nodiscard]] std::string summary_json(const RunSummary& summary);
+
+/// summary_json into `path`, atomically (write_file_atomically).
+void write_summary_json(const std::filesystem::path& path, const RunSummary& summary);
+
+/// A few lines for the terminal: verdict, robustness per conjunct and task, safety, speed,
+/// view ratio, controller statistics. Ends with a newline.
+[[nodiscard]] std::string summary_text(const RunSummary& summary);
+
+}  // namespace cbfstl::io

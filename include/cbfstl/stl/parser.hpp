@@ -1,0 +1,62 @@
+#pragma once
+/// \file
+/// The specification language parser (grammar, precedence and names in
+/// docs/specification.md). Accepts RTAMT's discrete-time STL text plus the navigation
+/// vocabulary, `let` definitions and `#` comments.
+
+#include <string>
+#include <string_view>
+
+#include "cbfstl/error.hpp"
+#include "cbfstl/stl/formula.hpp"
+#include "cbfstl/stl/vocabulary.hpp"
+
+namespace cbfstl::stl {
+
+/// A parse error. what() is `NAME:LINE:COL: message`, then the offending source line with
+/// the offending text underlined.
+class SpecError : public Error {
+ public:
+  SpecError(const std::string& full_message, int line, int column)
+      : Error(full_message), line_(line), column_(column) {}
+  [[nodiscard]] int line() const noexcept { return line_; }
+  [[nodiscard]] int column() const noexcept { return column_; }
+
+ private:
+  int line_;
+  int column_;
+};
+
+/// A parsed specification: the formula (let definitions substituted) and its source.
+struct Specification {
+  Formula formula;
+  std::string source;       ///< the text that was parsed
+  std::string source_name;  ///< used in messages, e.g. `spec` or a file name
+
+  /// The source text of a node's range (empty for synthesised nodes).
+  [[nodiscard]] std::string_view text_of(const SourceRange& where) const noexcept;
+};
+
+/// Limits that keep hostile input from exhausting the stack or memory.
+/// Recursion levels of the parser (each level of parentheses uses about four).
+inline constexpr int kMaxNestingDepth = 400;
+/// Height of the syntax tree after expanding `let` definitions.
+inline constexpr int kMaxTreeHeight = 1000;
+/// Nodes of the syntax tree after expanding `let` definitions.
+inline constexpr std::size_t kMaxFormulaNodes = 200000;
+
+/// Parses `text`. Throws SpecError (never anything else for any input).
+[[nodiscard]] Specification parse_specification(std::string_view text,
+                                                const Vocabulary& vocabulary = Vocabulary(),
+                                                std::string_view source_name = "spec");
+
+/// Shorthand for parse_specification(text, vocabulary).formula.
+[[nodiscard]] Formula parse_formula(std::string_view text,
+                                    const Vocabulary& vocabulary = Vocabulary());
+
+/// Formats a positioned message the way SpecError does (also used when binding to a trace).
+[[nodiscard]] std::string format_source_message(std::string_view source,
+                                                std::string_view source_name,
+                                                const SourceRange& where, std::string_view message);
+
+}  // namespace cbfstl::stl

@@ -1,0 +1,187 @@
+#include "cbfstl/io/events.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "cbfstl/io/atomic_file.hpp"
+#include "io/task_entries.hpp"
+
+namespace cbfstl::io {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct TaskState {
+  bool active = false;
+  bool done = false;
+};
+
+// The smallest clearance at a record and what it is to, defined as in sim::compute_metrics.
+struct Clearance {
+  double value = kInf;
+  const char* with = "";
+};
+
+Clearance clearance_at(const sim::TraceRecord& r, const sim::World& world, const sim::Crowd* crowd,
+                       const sim::MetricsSettings& settings, std::vector<cbf::Person>& people) {
+  const Eigen::Vector2d p = r.robot.head<2>();
+  Clearance c{world.distance_to_obstacles(p) - settings.robot_radius, "obstacle"};
+  if (crowd != nullptr) {
+    const int n = crowd->fill(r.time, std::span<cbf::Person>(people));
+    for (int i = 0; i < n; ++i) {
+      const cbf::Person& person = people[static_cast<std::size_t>(i)];
+      const double d = (p - person.position).norm() - person.radius - settings.robot_radius;
+      if (d < c.value) c = {d, "pedestrian"};
+    }
+  }
+  const double user = (p - r.user_position).norm() - settings.user_radius - settings.robot_radius;
+  if (user < c.value) c = {user, "user"};
+  return c;
+}
+
+Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+}  // namespace
+
+std::string_view to_string(EventKind kind) noexcept {
+  switch (kind) {
+    case EventKind::kUserDetected:
+      return "user_detected";
+    case EventKind::kTaskActivated:
+      return "task_activated";
+    case EventKind::kTaskCompleted:
+      return "task_completed";
+    case EventKind::kRelaxationStarted:
+      return "relaxation_started";
+    case EventKind::kRelaxationEnded:
+      return "relaxation_ended";
+    case EventKind::kInfeasibleStep:
+      return "infeasible_step";
+    case EventKind::kSolverFailure:
+      return "solver_failure";
+    case EventKind::kInvalidInput:
+      return "invalid_input";
+    case EventKind::kCollisionStarted:
+      return "collision_started";
+  }
+  return "unknown";
+}
+
+std::vector<Event> extract_events(std::span<const sim::TraceRecord> trace,
+                                  std::span<const std::string> task_names, const sim::World& world,
+                                  const sim::Crowd* crowd, const sim::MetricsSettings& settings) {
+  settings.validate();
+  std::vector<Event> events;
+  std::vector<cbf::Person> people(crowd != nullptr ? static_cast<std::size_t>(crowd->size()) : 0);
+  std::vector<TaskState> previous(task_names.size());
+  std::vector<TaskState> current(task_names.size());
+  std::vector<const sim::TaskEntry*> entries(task_names.size());
+  bool detected = false;
+  bool relaxed = false;
+  double relaxed_since = 0.0;
+  bool colliding = false;
+
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    const sim::TraceRecord& r = trace[k];
+    const auto add = [&](EventKind kind, std::vector<EventDetail> details) {
+      events.push_back({r.time, static_cast<int>(k), kind, std::move(details)});
+    };
+
+    if (r.detected && !detected) {
+      add(EventKind::kUserDetected, {{"distance_m", r.user_distance},
+                                     {"user_x", r.user_position.x()},
+                                     {"user_y", r.user_position.y()}});
+    }
+    detected = r.detected;
+
+    std::fill(current.begin(), current.end(), TaskState{});
+    std::fill(entries.begin(), entries.end(), nullptr);
+    for (const sim::TaskEntry& entry : internal::task_entries(k, r, task_names.size())) {
+      const auto i = static_cast<std::size_t>(entry.name_index);
+      current[i] = {entry.active, entry.done};
+      entries[i] = &entry;
+    }
+    for (std::size_t i = 0; i < current.size(); ++i) {
+      if (current[i].active && !previous[i].active) {
+        add(EventKind::kTaskActivated, {{"task", task_names[i]},
+                                        {"gamma", entries[i]->gamma},
+                                        {"robustness", entries[i]->robustness}});
+      }
+    }
+    for (std::size_t i = 0; i < current.size(); ++i) {
+      if (current[i].done && !previous[i].done) {
+        add(EventKind::kTaskCompleted,
+            {{"task", task_names[i]}, {"robustness", entries[i]->robustness}});
+      }
+    }
+    previous.swap(current);
+
+    const bool relaxed_now = r.status == control::StepStatus::kRelaxed;
+    if (relaxed_now && !relaxed) {
+      relaxed_since = r.time;
+      add(EventKind::kRelaxationStarted, {{"slack_stl", r.stl_slack},
+                                          {"slack_fov", r.fov_slack},
+                                          {"active", std::string(r.active())}});
+    } else if (!relaxed_now && relaxed) {
+      add(EventKind::kRelaxationEnded, {{"duration_s", r.time - relaxed_since},
+                                        {"status", std::string(control::to_string(r.status))}});
+    }
+    relaxed = relaxed_now;
+
+    switch (r.status) {
+      case control::StepStatus::kInfeasible:
+        add(EventKind::kInfeasibleStep, {{"active", std::string(r.active())}});
+        break;
+      case control::StepStatus::kSolverFailure:
+        add(EventKind::kSolverFailure, {{"iterations", static_cast<double>(r.iterations)}});
+        break;
+      case control::StepStatus::kInvalidInput:
+        add(EventKind::kInvalidInput, {});
+        break;
+      case control::StepStatus::kSolved:
+      case control::StepStatus::kRelaxed:
+        break;
+    }
+
+    const Clearance clearance = clearance_at(r, world, crowd, settings, people);
+    const bool colliding_now = clearance.value < 0.0;
+    if (colliding_now && !colliding) {
+      add(EventKind::kCollisionStarted,
+          {{"with", std::string(clearance.with)}, {"clearance_m", clearance.value}});
+    }
+    colliding = colliding_now;
+  }
+  return events;
+}
+
+std::string events_json(std::span<const Event> events) {
+  Json array = Json::array();
+  for (const Event& event : events) {
+    Json details = Json::object();
+    for (const EventDetail& detail : event.details) {
+      if (const double* x = std::get_if<double>(&detail.value)) {
+        details[detail.key] = number(*x);
+      } else {
+        details[detail.key] = std::get<std::string>(detail.value);
+      }
+    }
+    Json object;
+    object["time"] = number(event.time);
+    object["step"] = event.step;
+    object["kind"] = std::string(to_string(event.kind));
+    object["details"] = std::move(details);
+    array.push_back(std::move(object));
+  }
+  // Replacement characters for invalid UTF-8 (a task name) rather than an exception.
+  return array.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+void write_events_json(const std::filesystem::path& path, std::span<const Event> events) {
+  write_file_atomically(path, events_json(events));
+}
+
+}  // namespace cbfstl::io

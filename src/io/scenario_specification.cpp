@@ -1,0 +1,51 @@
+// `specification:`: the STL text, inline or from a file, parsed against the world's names.
+
+#include "io/yaml_sections.hpp"
+
+namespace cbfstl::io::internal {
+
+void read_specification(YamlContext& context, const YAML::Node& node,
+                        const std::filesystem::path& base, Scenario& scenario) {
+  MapReader map(context, node, "specification");
+  const YAML::Node text = map.get("text");
+  const YAML::Node file = map.get("file");
+  // The barrier's speed cap is the controller's unless given.
+  scenario.barrier.max_speed = scenario.controller.max_speed;
+  map.section("barrier", scenario.barrier);
+  map.finish();
+  try {
+    scenario.barrier.validate();
+  } catch (const Error& e) {
+    context.rethrow(e, "specification.barrier", map.mark());
+  }
+  SpecificationSpec& spec = scenario.specification;
+  if (text.IsDefined() && file.IsDefined()) {
+    context.fail_at(map.mark(), "specification: give either text or file, not both");
+  }
+  std::string source_name = "spec";
+  const YAML::Node& at = text.IsDefined() ? text : file;
+  if (text.IsDefined()) {
+    spec.origin = SpecificationOrigin::kInline;
+    spec.text = read_string(context, text, "specification.text");
+  } else if (file.IsDefined()) {
+    spec.origin = SpecificationOrigin::kFile;
+    spec.file = resolve(base, read_string(context, file, "specification.file"));
+    try {
+      spec.text = read_regular_file(spec.file, "specification file");
+    } catch (const Error& e) {
+      context.fail_at(file.Mark(),
+                      std::string("specification.file = ") + describe(file) + ": " + e.what());
+    }
+    source_name = spec.file.string();
+  } else {
+    return;
+  }
+  try {
+    spec.parsed = stl::parse_specification(spec.text, scenario.vocabulary, source_name);
+  } catch (const Error& e) {
+    const std::string field = text.IsDefined() ? "specification.text: " : "specification.file: ";
+    context.fail_at(at.Mark(), field + e.what());
+  }
+}
+
+}  // namespace cbfstl::io::internal

@@ -1,0 +1,268 @@
+#include "cbfstl/io/summary.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "cbfstl/error.hpp"
+#include "cbfstl/io/atomic_file.hpp"
+#include "cbfstl/stl/monitor.hpp"
+#include "io/task_entries.hpp"
+
+namespace cbfstl::io {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+Json number(const std::optional<double>& x) { return x ? number(*x) : Json(nullptr); }
+
+// The sample the specification is evaluated at: the first one at or after `start`.
+std::optional<std::size_t> start_sample(const stl::Trace& trace, double start) {
+  const auto times = trace.times();
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (times[i] >= start - stl::kTimeTolerance) return i;
+  }
+  return std::nullopt;
+}
+
+double robustness_at(const stl::Formula& f, const stl::Trace& trace,
+                     std::optional<std::size_t> sample) {
+  // Bound even when there is no sample to evaluate at, so that a wrong column name is always
+  // reported.
+  const std::vector<double> signal = stl::robustness_signal(f, trace);
+  return sample ? signal[*sample] : kNaN;
+}
+
+std::optional<double> first_done_time(std::span<const sim::TraceRecord> trace, int name_index,
+                                      std::size_t num_names) {
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    for (const sim::TaskEntry& entry : internal::task_entries(k, trace[k], num_names)) {
+      if (entry.name_index == name_index && entry.done) return trace[k].time;
+    }
+  }
+  return std::nullopt;
+}
+
+int name_index(const std::string& name, std::span<const std::string> task_names) {
+  for (std::size_t i = 0; i < task_names.size(); ++i) {
+    if (task_names[i] == name) return static_cast<int>(i);
+  }
+  throw Error("summary task '" + name + "': not one of the mission's task names");
+}
+
+// Short numbers for the terminal; JSON keeps full precision.
+std::string short_number(double x) {
+  if (std::isnan(x)) return "undefined";
+  char buffer[32];
+  const auto end =
+      std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 4).ptr;
+  return std::string(buffer, end);
+}
+
+std::string verdict(double robustness, bool satisfied) {
+  return short_number(robustness) + (satisfied ? " (satisfied)" : " (violated)");
+}
+
+}  // namespace
+
+std::optional<double> detection_time(std::span<const sim::TraceRecord> trace) {
+  for (const sim::TraceRecord& r : trace) {
+    if (r.detected) return r.time;
+  }
+  return std::nullopt;
+}
+
+RunSummary summarize_run(const SummaryInput& input, std::span<const sim::TraceRecord> trace,
+                         std::span<const std::string> task_names, const sim::Metrics& metrics) {
+  RunSummary s;
+  s.scenario = input.scenario;
+  s.seed = input.seed;
+  s.duration_s = trace.empty() ? 0.0 : trace.back().time - trace.front().time;
+  s.speed_cap_mps = input.speed_cap_mps;
+  s.guiding_from_s = input.guiding_from_s;
+  s.guiding_to_s = input.guiding_to_s;
+  s.metrics = metrics;
+
+  const stl::Trace columns = to_stl_trace(trace, task_names, input.columns);
+  std::optional<std::size_t> sample;
+  if (input.spec_start) {
+    sample = start_sample(columns, *input.spec_start);
+    if (sample) s.spec_start_s = columns.times()[*sample];
+  }
+
+  if (input.specification == nullptr) {
+    s.robustness = kInf;
+    s.satisfied = true;
+  } else {
+    const stl::Specification& spec = *input.specification;
+    s.specification = spec.source;
+    s.robustness = robustness_at(spec.formula, columns, sample);
+    s.satisfied = s.robustness > 0.0;
+    for (const stl::Formula* conjunct : stl::top_level_conjuncts(spec.formula)) {
+      ConjunctSummary c;
+      c.text = std::string(spec.text_of(conjunct->where));
+      if (c.text.empty()) c.text = stl::to_string(*conjunct);
+      c.robustness = robustness_at(*conjunct, columns, sample);
+      c.satisfied = c.robustness > 0.0;
+      s.conjuncts.push_back(std::move(c));
+    }
+  }
+
+  for (const SummaryTask& task : input.tasks) {
+    const int index = name_index(task.name, task_names);
+    TaskSummary t;
+    t.name = task.name;
+    t.source = task.source;
+    t.robustness = robustness_at(task.formula, columns, sample);
+    t.satisfied = t.robustness > 0.0;
+    if (t.satisfied) t.completion_time_s = first_done_time(trace, index, task_names.size());
+    s.tasks.push_back(std::move(t));
+  }
+  return s;
+}
+
+bool passed(const RunSummary& s) noexcept {
+  const sim::Metrics& m = s.metrics;
+  return s.satisfied && m.collision_steps == 0 &&
+         m.max_planar_speed <= s.speed_cap_mps * (1.0 + kSpeedCapTolerance) && m.failed_steps == 0;
+}
+
+std::string summary_json(const RunSummary& s) {
+  const sim::Metrics& m = s.metrics;
+  Json j;
+  j["scenario"] = s.scenario;
+  j["seed"] = s.seed;
+  j["cbfstl_version"] = s.version;
+  j["passed"] = passed(s);
+  j["steps"] = m.steps;
+  j["duration_s"] = number(s.duration_s);
+
+  Json stl;
+  stl["specification"] = s.specification.empty() ? Json(nullptr) : Json(s.specification);
+  stl["evaluated_at_s"] = number(s.spec_start_s);
+  stl["robustness"] = number(s.robustness);
+  stl["satisfied"] = s.satisfied;
+  stl["conjuncts"] = Json::array();
+  for (const ConjunctSummary& c : s.conjuncts) {
+    Json o;
+    o["text"] = c.text;
+    o["robustness"] = number(c.robustness);
+    o["satisfied"] = c.satisfied;
+    stl["conjuncts"].push_back(std::move(o));
+  }
+  stl["tasks"] = Json::array();
+  for (const TaskSummary& t : s.tasks) {
+    Json o;
+    o["name"] = t.name;
+    o["source"] = t.source;
+    o["robustness"] = number(t.robustness);
+    o["satisfied"] = t.satisfied;
+    o["completion_time_s"] = number(t.completion_time_s);
+    stl["tasks"].push_back(std::move(o));
+  }
+  j["stl"] = std::move(stl);
+
+  Json safety;
+  safety["min_clearance_m"] = number(m.min_clearance);
+  safety["min_obstacle_clearance_m"] = number(m.min_obstacle_clearance);
+  safety["min_pedestrian_clearance_m"] = number(m.min_pedestrian_clearance);
+  safety["min_user_clearance_m"] = number(m.min_user_clearance);
+  safety["collisions"] = m.collision_steps;
+  j["safety"] = std::move(safety);
+
+  Json speed;
+  speed["max_mps"] = number(m.max_planar_speed);
+  speed["cap_mps"] = number(s.speed_cap_mps);
+  j["speed"] = std::move(speed);
+
+  Json fov;
+  fov["in_view_ratio"] = number(m.in_view_ratio);
+  fov["from_s"] = number(s.guiding_from_s);
+  fov["to_s"] = number(s.guiding_to_s);
+  j["fov"] = std::move(fov);
+
+  Json controller;
+  controller["relaxed_steps"] = m.relaxed_steps;
+  controller["infeasible_steps"] = m.infeasible_steps;
+  controller["failed_steps"] = m.failed_steps;
+  Json step_time;
+  step_time["p50"] = number(m.step_time_p50_us);
+  step_time["p99"] = number(m.step_time_p99_us);
+  step_time["max"] = number(m.step_time_max_us);
+  controller["step_time_us"] = std::move(step_time);
+  j["controller"] = std::move(controller);
+
+  // Replacement characters for invalid UTF-8 (a name or text) rather than an exception.
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+void write_summary_json(const std::filesystem::path& path, const RunSummary& summary) {
+  write_file_atomically(path, summary_json(summary));
+}
+
+std::string summary_text(const RunSummary& s) {
+  const sim::Metrics& m = s.metrics;
+  std::vector<std::string> failures;
+  if (!s.satisfied) failures.emplace_back("specification not satisfied");
+  if (m.collision_steps > 0)
+    failures.push_back(std::to_string(m.collision_steps) + " collision steps");
+  if (!(m.max_planar_speed <= s.speed_cap_mps * (1.0 + kSpeedCapTolerance))) {
+    failures.emplace_back("speed over the cap");
+  }
+  if (m.failed_steps > 0) failures.push_back(std::to_string(m.failed_steps) + " failed steps");
+
+  std::string text = "scenario " + s.scenario + " (seed " + std::to_string(s.seed) + "): ";
+  if (failures.empty()) {
+    text += "PASSED\n";
+  } else {
+    text += "FAILED (";
+    for (std::size_t i = 0; i < failures.size(); ++i) text += (i > 0 ? ", " : "") + failures[i];
+    text += ")\n";
+  }
+
+  if (s.specification.empty()) {
+    text += "  specification: none\n";
+  } else if (!s.spec_start_s) {
+    text += "  specification: never started (the user was not detected): violated\n";
+  } else {
+    text += "  specification: robustness " + verdict(s.robustness, s.satisfied) +
+            " at t = " + short_number(*s.spec_start_s) + " s\n";
+    if (s.conjuncts.size() > 1) {
+      for (std::size_t i = 0; i < s.conjuncts.size(); ++i) {
+        const ConjunctSummary& c = s.conjuncts[i];
+        text += "    conjunct " + std::to_string(i + 1) + ": " +
+                verdict(c.robustness, c.satisfied) + ": " + c.text + "\n";
+      }
+    }
+  }
+  for (const TaskSummary& t : s.tasks) {
+    text += "  task " + t.name + ": robustness " + verdict(t.robustness, t.satisfied);
+    if (t.completion_time_s) text += ", done at t = " + short_number(*t.completion_time_s) + " s";
+    text += "\n";
+  }
+  text += "  safety: min clearance " + short_number(m.min_clearance) + " m, " +
+          std::to_string(m.collision_steps) + " collision steps\n";
+  text += "  speed: max " + short_number(m.max_planar_speed) + " m/s, cap " +
+          short_number(s.speed_cap_mps) + " m/s\n";
+  text += "  view: user in view ";
+  text += std::isnan(m.in_view_ratio) ? std::string("(no step)")
+                                      : short_number(100.0 * m.in_view_ratio) + "%";
+  text += " of the guiding phase [" + short_number(s.guiding_from_s) + ", " +
+          short_number(s.guiding_to_s) + "] s\n";
+  text += "  controller: " + std::to_string(m.steps) + " steps, " +
+          std::to_string(m.relaxed_steps) + " relaxed, " + std::to_string(m.infeasible_steps) +
+          " infeasible, " + std::to_string(m.failed_steps) + " failed";
+  if (!std::isnan(m.step_time_max_us)) {
+    text += "; step time p50 " + short_number(m.step_time_p50_us) + " us, p99 " +
+            short_number(m.step_time_p99_us) + " us, max " + short_number(m.step_time_max_us) +
+            " us";
+  }
+  text += "\n";
+  return text;
+}
+
+}  // namespace cbfstl::io

@@ -1,0 +1,381 @@
+#include "io/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <set>
+
+#include "cbfstl/io/scenario.hpp"
+#include "sim/suggest.hpp"
+
+namespace cbfstl::io::internal {
+
+// Whole-string number parse (std::from_chars, so no locale and no trailing garbage); a
+// leading '+' is accepted.
+bool parse_double(std::string_view text, double& value) {
+  if (text.starts_with('+')) {
+    text.remove_prefix(1);
+    if (text.starts_with('-')) return false;
+  }
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  return !text.empty() && ec == std::errc() && ptr == end;
+}
+
+std::string_view trim(std::string_view text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) {
+    text.remove_prefix(1);
+  }
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) {
+    text.remove_suffix(1);
+  }
+  return text;
+}
+
+namespace {
+
+constexpr std::size_t kMaxShownValue = 40;  // longer values are shortened in messages
+
+// A value a human typed as a number: a plain (unquoted) scalar.
+bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
+
+bool parse_integer(std::string_view text, long long& value) {
+  if (text.starts_with('+')) {
+    text.remove_prefix(1);
+    if (text.starts_with('-')) return false;
+  }
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  return !text.empty() && ec == std::errc() && ptr == end;
+}
+
+std::vector<std::string> split_path(std::string_view path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t dot = path.find('.', start);
+    const std::size_t stop = dot == std::string_view::npos ? path.size() : dot;
+    parts.emplace_back(path.substr(start, stop - start));
+    if (dot == std::string_view::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+bool is_path_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '[' ||
+         c == ']';
+}
+
+// The map's position: its own mark, else the first key's.
+YAML::Mark map_mark(const YAML::Node& node) {
+  if (!node.IsDefined()) return YAML::Mark::null_mark();
+  YAML::Mark mark = node.Mark();
+  if (mark.line < 0 && node.IsMap() && node.begin() != node.end())
+    mark = node.begin()->first.Mark();
+  return mark;
+}
+
+}  // namespace
+
+std::string YamlContext::where(const YAML::Mark& mark) const {
+  if (mark.line < 0) return file_name_;
+  return file_name_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+void YamlContext::fail(const YAML::Node& node, const std::string& path,
+                       const std::string& message) const {
+  const YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
+  throw Error(where(mark) + ": " + path + " = " + describe(node) + ": " + message);
+}
+
+void YamlContext::fail_at(const YAML::Mark& mark, const std::string& text) const {
+  throw Error(where(mark) + ": " + text);
+}
+
+void YamlContext::record(const std::string& path, const YAML::Mark& mark) {
+  marks_.emplace_back(path, mark);
+}
+
+void YamlContext::rethrow(const Error& error, const std::string& section,
+                          const YAML::Mark& fallback) const {
+  std::string message = error.what();
+  std::size_t length = 0;
+  while (length < message.size() && is_path_char(message[length])) ++length;
+  const std::vector<std::string> named = split_path(std::string_view(message).substr(0, length));
+  const std::pair<std::string, YAML::Mark>* best = nullptr;
+  std::size_t best_common = 0;
+  for (const auto& entry : marks_) {
+    const std::string& path = entry.first;
+    if (!section.empty() && path != section && !path.starts_with(section + ".")) continue;
+    const std::vector<std::string> recorded = split_path(path);
+    std::size_t common = 0;
+    while (common < named.size() && common < recorded.size() &&
+           named[named.size() - 1 - common] == recorded[recorded.size() - 1 - common]) {
+      ++common;
+    }
+    if (common > best_common) {
+      best = &entry;
+      best_common = common;
+    }
+  }
+  if (best == nullptr || length == 0) throw Error(where(fallback) + ": " + message);
+  throw Error(where(best->second) + ": " + best->first + message.substr(length));
+}
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "null";
+  if (node.IsSequence()) return "[...]";
+  if (node.IsMap()) return "{...}";
+  const std::string& text = node.Scalar();
+  if (text.size() <= kMaxShownValue) return text;
+  return text.substr(0, kMaxShownValue) + "...";
+}
+
+std::string join_path(const std::string& parent, std::string_view key) {
+  if (parent.empty()) return std::string(key);
+  std::string path = parent;
+  path += '.';
+  path += key;
+  return path;
+}
+
+double read_number(const YamlContext& context, const YAML::Node& node, const std::string& path) {
+  double value = 0.0;
+  if (!is_plain_scalar(node) || !parse_double(node.Scalar(), value)) {
+    context.fail(node, path, "expected a number");
+  }
+  if (!std::isfinite(value)) context.fail(node, path, "must be a finite number");
+  return value;
+}
+
+double read_angle(const YamlContext& context, const YAML::Node& node, const std::string& path) {
+  double value = 0.0;
+  if (!node.IsScalar() || !parse_angle(node.Scalar(), value)) {
+    context.fail(node, path,
+                 "expected an angle: a number [rad] or a number with a unit, e.g. "
+                 "'90 deg' or '1.5 rad'");
+  }
+  if (!std::isfinite(value)) context.fail(node, path, "must be a finite angle");
+  return value;
+}
+
+int read_int(const YamlContext& context, const YAML::Node& node, const std::string& path) {
+  long long value = 0;
+  if (!is_plain_scalar(node) || !parse_integer(node.Scalar(), value)) {
+    context.fail(node, path, "expected an integer");
+  }
+  if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
+    context.fail(node, path, "out of range");
+  }
+  return static_cast<int>(value);
+}
+
+std::uint32_t read_uint32(const YamlContext& context, const YAML::Node& node,
+                          const std::string& path) {
+  long long value = 0;
+  if (!is_plain_scalar(node) || !parse_integer(node.Scalar(), value)) {
+    context.fail(node, path, "expected an integer");
+  }
+  if (value < 0 || value > static_cast<long long>(std::numeric_limits<std::uint32_t>::max())) {
+    context.fail(node, path, "must be in [0, 4294967295]");
+  }
+  return static_cast<std::uint32_t>(value);
+}
+
+bool read_bool(const YamlContext& context, const YAML::Node& node, const std::string& path) {
+  if (is_plain_scalar(node)) {
+    if (node.Scalar() == "true") return true;
+    if (node.Scalar() == "false") return false;
+  }
+  context.fail(node, path, "expected true or false");
+}
+
+std::string read_string(const YamlContext& context, const YAML::Node& node,
+                        const std::string& path) {
+  if (!node.IsScalar()) context.fail(node, path, "expected a string");
+  return node.Scalar();
+}
+
+Eigen::Vector2d read_point(YamlContext& context, const YAML::Node& node, const std::string& path) {
+  if (node.IsSequence()) {
+    if (node.size() != 2) context.fail(node, path, "expected a point [x, y]");
+    return {read_number(context, node[0], path + "[0]"),
+            read_number(context, node[1], path + "[1]")};
+  }
+  if (node.IsMap()) {
+    MapReader map(context, node, path);
+    const YAML::Node x = map.get("x");
+    const YAML::Node y = map.get("y");
+    map.finish();
+    if (!x.IsDefined() || !y.IsDefined()) context.fail(node, path, "expected a point {x: , y: }");
+    return {read_number(context, x, map.path_of("x")), read_number(context, y, map.path_of("y"))};
+  }
+  context.fail(node, path, "expected a point [x, y] or {x: , y: }");
+}
+
+Eigen::Vector3d read_pose(YamlContext& context, const YAML::Node& node, const std::string& path) {
+  if (node.IsSequence()) {
+    if (node.size() != 2 && node.size() != 3) {
+      context.fail(node, path, "expected a pose [x, y] or [x, y, theta]");
+    }
+    const double theta = node.size() == 3 ? read_angle(context, node[2], path + "[2]") : 0.0;
+    return {read_number(context, node[0], path + "[0]"),
+            read_number(context, node[1], path + "[1]"), theta};
+  }
+  if (node.IsMap()) {
+    MapReader map(context, node, path);
+    const YAML::Node x = map.get("x");
+    const YAML::Node y = map.get("y");
+    const YAML::Node theta = map.get("theta");
+    map.finish();
+    if (!x.IsDefined() || !y.IsDefined()) {
+      context.fail(node, path, "expected a pose {x: , y: , theta: }");
+    }
+    return {read_number(context, x, map.path_of("x")), read_number(context, y, map.path_of("y")),
+            theta.IsDefined() ? read_angle(context, theta, map.path_of("theta")) : 0.0};
+  }
+  context.fail(node, path, "expected a pose [x, y, theta] or {x: , y: , theta: }");
+}
+
+std::vector<Eigen::Vector2d> read_points(YamlContext& context, const YAML::Node& node,
+                                         const std::string& path) {
+  if (!node.IsSequence()) context.fail(node, path, "expected a list of points [[x, y], ...]");
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(node.size());
+  for_each_item(context, node, path,
+                [&](const YAML::Node& item, const std::string& item_path, std::size_t) {
+                  points.push_back(read_point(context, item, item_path));
+                });
+  return points;
+}
+
+void for_each_item(
+    YamlContext& context, const YAML::Node& node, const std::string& path,
+    const std::function<void(const YAML::Node&, const std::string&, std::size_t)>& fn) {
+  if (!node.IsDefined() || node.IsNull()) return;
+  if (!node.IsSequence()) context.fail(node, path, "expected a list");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node item = node[i];
+    const std::string item_path = path + "[" + std::to_string(i) + "]";
+    context.record(item_path, item.Mark());
+    fn(item, item_path, i);
+  }
+}
+
+MapReader::MapReader(YamlContext& context, const YAML::Node& node, std::string path)
+    : context_(context), node_(node), path_(std::move(path)), mark_(map_mark(node)) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
+    context_.fail(node_, path_.empty() ? "document" : path_, "expected a map of keys");
+  }
+}
+
+YAML::Node MapReader::get(std::string_view key) {
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
+  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) {
+      context_.record(path_of(key), it->second.Mark());
+      return it->second;
+    }
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+bool MapReader::has(std::string_view key) { return get(key).IsDefined(); }
+
+void MapReader::field(const char* name, double& value) {
+  const YAML::Node node = get(name);
+  if (node.IsDefined()) value = read_number(context_, node, path_of(name));
+}
+
+void MapReader::field(const char* name, int& value) {
+  const YAML::Node node = get(name);
+  if (node.IsDefined()) value = read_int(context_, node, path_of(name));
+}
+
+void MapReader::field(const char* name, bool& value) {
+  const YAML::Node node = get(name);
+  if (node.IsDefined()) value = read_bool(context_, node, path_of(name));
+}
+
+void MapReader::field(const char* name, std::uint32_t& value) {
+  const YAML::Node node = get(name);
+  if (node.IsDefined()) value = read_uint32(context_, node, path_of(name));
+}
+
+void MapReader::angle(const char* name, double& value) {
+  const YAML::Node node = get(name);
+  if (node.IsDefined()) value = read_angle(context_, node, path_of(name));
+}
+
+void MapReader::angles(const char* name, std::array<double, 3>& value) {
+  const YAML::Node node = get(name);
+  if (!node.IsDefined()) return;
+  const std::string path = path_of(name);
+  if (!node.IsSequence() || node.size() != value.size()) {
+    context_.fail(node, path, "expected a list of " + std::to_string(value.size()) + " angles");
+  }
+  for_each_item(context_, node, path,
+                [&](const YAML::Node& item, const std::string& item_path, std::size_t i) {
+                  value[i] = read_angle(context_, item, item_path);
+                });
+}
+
+void MapReader::finish() const {
+  if (!node_.IsMap()) return;
+  std::set<std::string> seen;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const YAML::Node key = it->first;
+    if (!key.IsScalar()) {
+      context_.fail(key, path_.empty() ? "document" : path_, "keys must be names");
+    }
+    const std::string& name = key.Scalar();
+    if (!seen.insert(name).second) {
+      context_.fail_at(key.Mark(), path_of(name) + ": duplicate key");
+    }
+    if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
+    const std::string nearest = sim::internal::nearest_name(name, known_);
+    std::string hint;
+    if (!nearest.empty()) {
+      hint = " (did you mean '" + nearest + "'?)";
+    } else {
+      hint = " (known keys:";
+      for (const std::string& k : known_) hint += " " + k;
+      hint += ")";
+    }
+    context_.fail_at(key.Mark(), path_of(describe(key)) + ": unknown key" + hint);
+  }
+}
+
+void MapReader::fail_choice(const YAML::Node& node, const std::string& path,
+                            const std::vector<std::string>& names) const {
+  const std::string nearest = sim::internal::nearest_name(describe(node), names);
+  std::string message = "expected one of";
+  for (std::size_t i = 0; i < names.size(); ++i) message += (i == 0 ? " " : ", ") + names[i];
+  if (!nearest.empty()) message += " (did you mean '" + nearest + "'?)";
+  context_.fail(node, path, message);
+}
+
+}  // namespace cbfstl::io::internal
+
+namespace cbfstl::io {
+
+bool parse_angle(std::string_view text, double& radians) {
+  text = internal::trim(text);
+  // The number is the longest prefix that is not a unit letter.
+  std::size_t split = text.size();
+  for (const std::string_view unit : {"deg", "rad"}) {
+    if (text.ends_with(unit)) split = text.size() - unit.size();
+  }
+  const std::string_view unit = text.substr(split);
+  double value = 0.0;
+  if (!internal::parse_double(internal::trim(text.substr(0, split)), value)) return false;
+  radians = unit == "deg" ? value * std::numbers::pi / 180.0 : value;
+  return true;
+}
+
+}  // namespace cbfstl::io

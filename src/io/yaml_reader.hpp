@@ -1,0 +1,151 @@
+#pragma once
+// Reading typed values out of a yaml-cpp tree with positioned error messages
+// `FILE:LINE:COL: PATH = VALUE: message`, and MapReader, the settings visitor
+// (cbfstl/io/settings_visitor.hpp) that fills a settings struct from a YAML map and rejects
+// unknown keys with a suggestion.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "cbfstl/error.hpp"
+#include "cbfstl/io/settings_visitor.hpp"
+
+namespace cbfstl::io::internal {
+
+/// The document being read: its name for messages and the position of every value read,
+/// so that a settings struct's validate() message can be traced back to its line.
+class YamlContext {
+ public:
+  explicit YamlContext(std::string file_name) : file_name_(std::move(file_name)) {}
+
+  /// `FILE:LINE:COL` (1-based), or `FILE` for a node without a position.
+  [[nodiscard]] std::string where(const YAML::Mark& mark) const;
+  /// Throws `FILE:LINE:COL: PATH = VALUE: message` at `node`.
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
+                         const std::string& message) const;
+  /// Throws `FILE:LINE:COL: text`.
+  [[noreturn]] void fail_at(const YAML::Mark& mark, const std::string& text) const;
+
+  /// Remembers where the value at `path` was written.
+  void record(const std::string& path, const YAML::Mark& mark);
+  /// Re-throws a setup error from the library (e.g. a settings struct's validate()) at the
+  /// position of the value it names: the message's leading field path is matched against the
+  /// recorded paths under `section` (most trailing components in common wins) and replaced by
+  /// the file's path. Without a match the message is kept and `fallback` is the position.
+  [[noreturn]] void rethrow(const Error& error, const std::string& section,
+                            const YAML::Mark& fallback) const;
+
+ private:
+  std::string file_name_;
+  std::vector<std::pair<std::string, YAML::Mark>> marks_;
+};
+
+/// Whole-string number parse without locale or trailing text (a leading '+' is allowed).
+[[nodiscard]] bool parse_double(std::string_view text, double& value);
+/// `text` without leading and trailing white space.
+[[nodiscard]] std::string_view trim(std::string_view text);
+
+/// The value as written, for messages: the scalar text (shortened when long), `[...]`,
+/// `{...}` or `null`.
+[[nodiscard]] std::string describe(const YAML::Node& node);
+
+/// `parent.key`, or `key` at the top level.
+[[nodiscard]] std::string join_path(const std::string& parent, std::string_view key);
+
+[[nodiscard]] double read_number(const YamlContext& context, const YAML::Node& node,
+                                 const std::string& path);
+[[nodiscard]] double read_angle(const YamlContext& context, const YAML::Node& node,
+                                const std::string& path);
+[[nodiscard]] int read_int(const YamlContext& context, const YAML::Node& node,
+                           const std::string& path);
+[[nodiscard]] std::uint32_t read_uint32(const YamlContext& context, const YAML::Node& node,
+                                        const std::string& path);
+[[nodiscard]] bool read_bool(const YamlContext& context, const YAML::Node& node,
+                             const std::string& path);
+[[nodiscard]] std::string read_string(const YamlContext& context, const YAML::Node& node,
+                                      const std::string& path);
+/// `[x, y]` or `{x: , y: }` [m].
+[[nodiscard]] Eigen::Vector2d read_point(YamlContext& context, const YAML::Node& node,
+                                         const std::string& path);
+/// `[x, y]`, `[x, y, theta]` or `{x: , y: , theta: }` (theta an angle, default 0).
+[[nodiscard]] Eigen::Vector3d read_pose(YamlContext& context, const YAML::Node& node,
+                                        const std::string& path);
+/// A sequence of points.
+[[nodiscard]] std::vector<Eigen::Vector2d> read_points(YamlContext& context, const YAML::Node& node,
+                                                       const std::string& path);
+
+/// Calls fn(item, item_path, index) for each element of a sequence; an absent or null node
+/// is an empty sequence. Records every item's position.
+void for_each_item(
+    YamlContext& context, const YAML::Node& node, const std::string& path,
+    const std::function<void(const YAML::Node&, const std::string&, std::size_t)>& fn);
+
+/// Reads one YAML map (absent or null = empty). Every key asked for is known; finish()
+/// rejects the others.
+class MapReader {
+ public:
+  MapReader(YamlContext& context, const YAML::Node& node, std::string path);
+
+  /// The value under `key` (an undefined node when absent); `key` becomes known.
+  [[nodiscard]] YAML::Node get(std::string_view key);
+  [[nodiscard]] bool has(std::string_view key);
+  /// The full path of `key` in this map.
+  [[nodiscard]] std::string path_of(std::string_view key) const { return join_path(path_, key); }
+  [[nodiscard]] const std::string& path() const noexcept { return path_; }
+  [[nodiscard]] YamlContext& context() noexcept { return context_; }
+  /// Position of the map (of its first key when the map has no position of its own).
+  [[nodiscard]] YAML::Mark mark() const { return mark_; }
+
+  // The settings visitor interface (absent keys keep the struct's value).
+  void field(const char* name, double& value);
+  void field(const char* name, int& value);
+  void field(const char* name, bool& value);
+  void field(const char* name, std::uint32_t& value);
+  void angle(const char* name, double& value);
+  void angles(const char* name, std::array<double, 3>& value);
+  template <class S>
+  void section(const char* name, S& settings) {
+    MapReader nested(context_, get(name), path_of(name));
+    visit(nested, settings);
+    nested.finish();
+  }
+  /// An enumeration written as one of the names in `options` (pairs of name, value).
+  template <class E, class Options>
+  void choice(const char* name, E& value, const Options& options) {
+    const YAML::Node node = get(name);
+    if (!node.IsDefined()) return;
+    const std::string text = read_string(context_, node, path_of(name));
+    std::vector<std::string> names;
+    for (const auto& [option, option_value] : options) {
+      if (option == text) {
+        value = option_value;
+        return;
+      }
+      names.emplace_back(option);
+    }
+    fail_choice(node, path_of(name), names);
+  }
+
+  /// Throws for the first key that was never asked for (with a suggestion) or repeated.
+  void finish() const;
+
+ private:
+  [[noreturn]] void fail_choice(const YAML::Node& node, const std::string& path,
+                                const std::vector<std::string>& names) const;
+
+  YamlContext& context_;
+  YAML::Node node_;
+  std::string path_;
+  YAML::Mark mark_;
+  std::vector<std::string> known_;
+};
+
+}  // namespace cbfstl::io::internal

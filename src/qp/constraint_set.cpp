@@ -1,0 +1,153 @@
+#include "qp/constraint_set.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace cbfstl::qp::internal {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+ConstraintSet::ConstraintSet(const Capacity& capacity)
+    : inv_norm_(Eigen::VectorXd::Zero(capacity.max_rows)),
+      rhs_(Eigen::VectorXd::Zero(capacity.max_rows)),
+      product_(Eigen::VectorXd::Zero(capacity.max_rows)) {}
+
+bool ConstraintSet::prepare(const Problem& problem, double tolerance) noexcept {
+  problem_ = &problem;
+  n_ = problem.num_variables();
+  m_ = problem.num_rows();
+  tolerance_ = tolerance;
+  shift_ = 0.0;
+  rows_enabled_ = true;
+  // A NaN or infinity in a row makes its norm non-finite; in b, the sum below.
+  double check = 0.0;
+  for (int i = 0; i < m_; ++i) {
+    const double norm = problem.A.row(i).norm();
+    check += norm + problem.b[i];
+    inv_norm_[i] = norm > 0.0 ? 1.0 / norm : 0.0;
+    rhs_[i] = problem.b[i] * inv_norm_[i];
+  }
+  finite_rows_ = std::isfinite(check);
+  bool consistent = true;
+  num_equalities_ = 0;
+  for (int k = 0; k < problem.num_cones(); ++k) {
+    const Cone& cone = problem.cones[static_cast<std::size_t>(k)];
+    if (cone.d > 0.0) {
+      continue;
+    }
+    for (int j = 0; j < cone.C.rows(); ++j) {
+      const double norm = cone.C.row(j).norm();
+      if (norm == 0.0) {
+        consistent = consistent && std::abs(cone.c[j]) <= tolerance;
+        continue;
+      }
+      const auto e = static_cast<std::size_t>(num_equalities_++);
+      for (int v = 0; v < n_; ++v) {
+        eq_normal_[e][static_cast<std::size_t>(v)] = cone.C(j, v) / norm;
+      }
+      eq_rhs_[e] = -cone.c[j] / norm;
+      eq_sign_[e] = 1.0;
+      eq_inv_norm_[e] = 1.0 / norm;
+      eq_cone_[e] = k;
+      eq_row_[e] = j;
+    }
+  }
+  return consistent;
+}
+
+void ConstraintSet::normal(int p, double* out) const noexcept {
+  if (p < m_) {
+    const double s = inv_norm_[p];
+    for (int v = 0; v < n_; ++v) {
+      out[v] = problem_->A(p, v) * s;
+    }
+    return;
+  }
+  if (p < m_ + 2 * n_) {
+    for (int v = 0; v < n_; ++v) {
+      out[v] = 0.0;
+    }
+    const int j = (p - m_) % n_;
+    out[j] = p < m_ + n_ ? 1.0 : -1.0;
+    return;
+  }
+  const auto e = static_cast<std::size_t>(eq(p));
+  for (int v = 0; v < n_; ++v) {
+    out[v] = eq_sign_[e] * eq_normal_[e][static_cast<std::size_t>(v)];
+  }
+}
+
+double ConstraintSet::slack(int p, const Vector& u) const noexcept {
+  if (p < m_) {
+    if (!rows_enabled_ || inv_norm_[p] == 0.0) {
+      return kInf;
+    }
+    return problem_->A.row(p).dot(u) * inv_norm_[p] - rhs_[p] + shift_;
+  }
+  if (p < m_ + n_) {
+    const int j = p - m_;
+    return u[j] - problem_->lower[j];
+  }
+  if (p < m_ + 2 * n_) {
+    const int j = p - m_ - n_;
+    return problem_->upper[j] - u[j];
+  }
+  const auto e = static_cast<std::size_t>(eq(p));
+  double s = 0.0;
+  for (int v = 0; v < n_; ++v) {
+    s += eq_normal_[e][static_cast<std::size_t>(v)] * u[v];
+  }
+  return eq_sign_[e] * (s - eq_rhs_[e]);
+}
+
+double ConstraintSet::tolerance(int p) const noexcept {
+  double rhs = 0.0;
+  if (p < m_) {
+    rhs = rhs_[p] - shift_;
+  } else if (p < m_ + n_) {
+    rhs = problem_->lower[p - m_];
+  } else if (p < m_ + 2 * n_) {
+    rhs = problem_->upper[p - m_ - n_];
+  } else {
+    rhs = eq_rhs_[static_cast<std::size_t>(eq(p))];
+  }
+  return tolerance_ * (1.0 + std::abs(rhs));
+}
+
+void ConstraintSet::orient_equality(int p, const Vector& u) noexcept {
+  if (slack(p, u) > 0.0) {
+    eq_sign_[static_cast<std::size_t>(eq(p))] *= -1.0;
+  }
+}
+
+int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& active) noexcept {
+  int best = -1;
+  double best_slack = 0.0;
+  auto consider = [&](int p, double s) {
+    if (s < best_slack && active[static_cast<std::size_t>(p)] == 0 && s < -tolerance(p)) {
+      best = p;
+      best_slack = s;
+    }
+  };
+  if (rows_enabled_ && m_ > 0) {
+    product_.head(m_).noalias() = problem_->A.topRows(m_) * u;
+    for (int i = 0; i < m_; ++i) {
+      if (inv_norm_[i] != 0.0) {
+        consider(i, product_[i] * inv_norm_[i] - rhs_[i] + shift_);
+      }
+    }
+  }
+  for (int j = 0; j < n_; ++j) {
+    consider(m_ + j, u[j] - problem_->lower[j]);
+    consider(m_ + n_ + j, problem_->upper[j] - u[j]);
+  }
+  for (int e = 0; e < num_equalities_; ++e) {
+    const int p = m_ + 2 * n_ + e;
+    consider(p, -std::abs(slack(p, u)));
+  }
+  return best;
+}
+
+}  // namespace cbfstl::qp::internal

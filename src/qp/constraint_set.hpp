@@ -1,0 +1,81 @@
+#pragma once
+/// \file
+/// The linear constraints the dual active-set method sees, all as n^T u >= rhs with unit
+/// normals: the problem's rows scaled by 1/||a_i|| (optionally relaxed by a shift t and
+/// optionally switched off), the finite box bounds, and the rows of every cone with d = 0
+/// (C u + c = 0, equalities). Indices: rows [0, m), lower bounds [m, m + n), upper bounds
+/// [m + n, m + 2n), cone equalities [m + 2n, m + 2n + num_equalities).
+
+#include <array>
+#include <vector>
+
+#include "cbfstl/qp/problem.hpp"
+
+namespace cbfstl::qp::internal {
+
+inline constexpr int kMaxEqualities = kMaxCones * kMaxConeSize;
+
+class ConstraintSet {
+ public:
+  explicit ConstraintSet(const Capacity& capacity);
+
+  /// Scales the rows and collects the cone equalities of `problem` (validated except for the
+  /// finiteness of A and b, checked here: false from finite_rows()). Returns false when a
+  /// cone equality reads 0 = c_j != 0 (the hard constraints are empty).
+  bool prepare(const Problem& problem, double tolerance) noexcept;
+  [[nodiscard]] bool finite_rows() const noexcept { return finite_rows_; }
+  [[nodiscard]] const Eigen::VectorXd& inv_norms() const noexcept { return inv_norm_; }
+
+  /// Relaxes every row to a~_i u >= b~_i - shift (scaled units).
+  void set_shift(double shift) noexcept { shift_ = shift; }
+  /// Switching the rows off leaves the box and the cone equalities.
+  void set_rows_enabled(bool enabled) noexcept { rows_enabled_ = enabled; }
+
+  [[nodiscard]] int size() const noexcept { return m_ + 2 * n_ + num_equalities_; }
+  [[nodiscard]] int num_rows() const noexcept { return m_; }
+  [[nodiscard]] int num_variables() const noexcept { return n_; }
+  [[nodiscard]] bool is_equality(int p) const noexcept { return p >= m_ + 2 * n_; }
+  [[nodiscard]] bool is_zero_row(int i) const noexcept { return inv_norm_[i] == 0.0; }
+  [[nodiscard]] double inv_norm(int i) const noexcept { return inv_norm_[i]; }
+  /// For equality p: the cone it comes from, the row of C, the sign and 1/||C_j||.
+  [[nodiscard]] int equality_cone(int p) const noexcept { return eq_cone_[eq(p)]; }
+  [[nodiscard]] int equality_row(int p) const noexcept { return eq_row_[eq(p)]; }
+  [[nodiscard]] double equality_scale(int p) const noexcept {
+    return eq_sign_[eq(p)] * eq_inv_norm_[eq(p)];
+  }
+
+  /// out[0..n) = unit normal of constraint p.
+  void normal(int p, double* out) const noexcept;
+  /// n_p^T u - rhs_p (+infinity for an infinite bound or a switched-off row).
+  [[nodiscard]] double slack(int p, const Vector& u) const noexcept;
+  /// Slack below -tolerance(p) counts as violated.
+  [[nodiscard]] double tolerance(int p) const noexcept;
+  /// Turns equality p so that its current slack is <= 0 (equalities are handled as the
+  /// inequality they violate).
+  void orient_equality(int p, const Vector& u) noexcept;
+  /// The most violated constraint with active[p] == 0, or -1 when all hold.
+  [[nodiscard]] int most_violated(const Vector& u, const std::vector<char>& active) noexcept;
+
+ private:
+  [[nodiscard]] int eq(int p) const noexcept { return p - m_ - 2 * n_; }
+
+  const Problem* problem_ = nullptr;
+  int n_ = 0;
+  int m_ = 0;
+  double tolerance_ = 0.0;
+  double shift_ = 0.0;
+  bool rows_enabled_ = true;
+  bool finite_rows_ = true;
+  Eigen::VectorXd inv_norm_;  // 1/||a_i||, 0 for a zero row
+  Eigen::VectorXd rhs_;       // b_i/||a_i||
+  Eigen::VectorXd product_;   // A u, scan buffer
+  int num_equalities_ = 0;
+  std::array<std::array<double, kMaxVariables>, kMaxEqualities> eq_normal_{};
+  std::array<double, kMaxEqualities> eq_rhs_{};
+  std::array<double, kMaxEqualities> eq_sign_{};
+  std::array<double, kMaxEqualities> eq_inv_norm_{};
+  std::array<int, kMaxEqualities> eq_cone_{};
+  std::array<int, kMaxEqualities> eq_row_{};
+};
+
+}  // namespace cbfstl::qp::internal

@@ -1,0 +1,286 @@
+#include "qp/dual_active_set.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace cbfstl::qp::internal {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A new normal whose component outside the span of the active normals (in the H^{-1}
+// metric) is below this fraction of its length is treated as linearly dependent: exact
+// duplicates and combinations leave ~1e-16, genuine constraints far more.
+constexpr double kDependence = 1e-12;
+
+// Rotates (a, b) to (h, 0); returns false when b is already 0.
+bool givens(double a, double b, double& c, double& s) noexcept {
+  if (b == 0.0) {
+    return false;
+  }
+  const double h = std::hypot(a, b);  // no under/overflow for tiny or huge entries
+  c = a / h;
+  s = b / h;
+  return true;
+}
+
+}  // namespace
+
+DualActiveSet::DualActiveSet(int max_constraints)
+    : is_active_(static_cast<std::size_t>(max_constraints), 0) {}
+
+bool DualActiveSet::factor(const Matrix& H, const Vector& f, double min_pivot_ratio) noexcept {
+  n_ = static_cast<int>(H.rows());
+  const int n = n_;
+  L_.setZero(n, n);
+  double max_diag = 0.0;
+  for (int i = 0; i < n; ++i) {
+    max_diag = std::max(max_diag, H(i, i));
+  }
+  for (int j = 0; j < n; ++j) {
+    double diag = H(j, j);
+    for (int k = 0; k < j; ++k) {
+      diag -= L_(j, k) * L_(j, k);
+    }
+    if (!(diag > min_pivot_ratio * max_diag)) {
+      return false;
+    }
+    const double ljj = std::sqrt(diag);
+    L_(j, j) = ljj;
+    for (int i = j + 1; i < n; ++i) {
+      double s = H(i, j);
+      for (int k = 0; k < j; ++k) {
+        s -= L_(i, k) * L_(j, k);
+      }
+      L_(i, j) = s / ljj;
+    }
+  }
+  // J = L^{-T}: column j of J is row j of L^{-1}; solve L X = I column by column.
+  J_.setZero(n, n);
+  for (int c = 0; c < n; ++c) {
+    for (int i = c; i < n; ++i) {
+      double s = i == c ? 1.0 : 0.0;
+      for (int k = c; k < i; ++k) {
+        s -= L_(i, k) * J_(c, k);
+      }
+      J_(c, i) = s / L_(i, i);  // X(i, c) stored transposed
+    }
+  }
+  J0_ = J_;
+  f_ = f;
+  return true;
+}
+
+double DualActiveSet::reduced_product(const Vector& g, const Vector& h) const noexcept {
+  double sum = 0.0;
+  for (int j = q_; j < n_; ++j) {
+    double a = 0.0;
+    double b = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      a += J_(i, j) * g[i];
+      b += J_(i, j) * h[i];
+    }
+    sum += a * b;
+  }
+  return sum;
+}
+
+GiOutcome DualActiveSet::solve(ConstraintSet& set, const int* warm, int num_warm,
+                               int iteration_limit, int& iterations) noexcept {
+  const int n = n_;
+  for (int j = 0; j < q_; ++j) {
+    is_active_[static_cast<std::size_t>(active_[static_cast<std::size_t>(j)])] = 0;
+  }
+  q_ = 0;
+  J_ = J0_;  // fresh L^{-T}: rotations of earlier solves would accumulate rounding
+  R_.setZero(n, n);
+  np_.resize(n);
+  d_.resize(n);
+  z_.resize(n);
+  r_.resize(n);
+  // Unconstrained minimiser u = -J J^T f.
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int k = 0; k < n; ++k) {
+      s += J_(k, i) * f_[k];
+    }
+    d_[i] = s;
+  }
+  u_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int k = 0; k < n; ++k) {
+      s -= J_(i, k) * d_[k];
+    }
+    u_[i] = s;
+  }
+
+  int warm_pos = 0;
+  for (;;) {
+    // Choose a violated constraint: the warm ones first, then the most violated.
+    int p = -1;
+    bool from_warm = false;
+    while (warm_pos < num_warm && p < 0) {
+      const int w = warm[warm_pos++];
+      if (w < set.size() && is_active_[static_cast<std::size_t>(w)] == 0) {
+        if (set.is_equality(w)) {
+          set.orient_equality(w, u_);
+        }
+        if (set.slack(w, u_) < -set.tolerance(w)) {
+          p = w;
+          from_warm = true;
+        }
+      }
+    }
+    if (p < 0) {
+      p = set.most_violated(u_, is_active_);
+      if (p < 0) {
+        return GiOutcome::kOptimal;
+      }
+      if (set.is_equality(p)) {
+        set.orient_equality(p, u_);
+      }
+    }
+    set.normal(p, np_.data());
+    double lambda_p = 0.0;
+    for (;;) {
+      // d = J^T np, z = J2 d2, r = R^{-1} d1.
+      double d_norm2 = 0.0;
+      for (int j = 0; j < n; ++j) {
+        double s = 0.0;
+        for (int i = 0; i < n; ++i) {
+          s += J_(i, j) * np_[i];
+        }
+        d_[j] = s;
+        d_norm2 += s * s;
+      }
+      double tail2 = 0.0;
+      for (int j = q_; j < n; ++j) {
+        tail2 += d_[j] * d_[j];
+      }
+      const bool dependent = tail2 <= kDependence * kDependence * d_norm2;
+      for (int i = 0; i < n; ++i) {
+        double s = 0.0;
+        for (int j = q_; j < n; ++j) {
+          s += J_(i, j) * d_[j];
+        }
+        z_[i] = dependent ? 0.0 : s;
+      }
+      for (int j = q_ - 1; j >= 0; --j) {
+        double s = d_[j];
+        for (int k = j + 1; k < q_; ++k) {
+          s -= R_(j, k) * r_[k];
+        }
+        r_[j] = s / R_(j, j);
+      }
+      // Partial step: largest dual step keeping the inequality multipliers >= 0.
+      double t1 = kInf;
+      int k_drop = -1;
+      for (int j = 0; j < q_; ++j) {
+        const auto js = static_cast<std::size_t>(j);
+        if (r_[j] > 0.0 && !set.is_equality(active_[js])) {
+          const double t = lambda_[js] / r_[j];
+          if (t < t1) {
+            t1 = t;
+            k_drop = j;
+          }
+        }
+      }
+      // Full step: onto the constraint.
+      const double slack = set.slack(p, u_);
+      const double t2 = dependent ? kInf : -slack / tail2;
+      if (t1 == kInf && t2 == kInf) {
+        return GiOutcome::kInfeasible;
+      }
+      const double t = std::min(t1, t2);
+      if (t2 < kInf) {
+        for (int i = 0; i < n; ++i) {
+          u_[i] += t * z_[i];
+        }
+      }
+      for (int j = 0; j < q_; ++j) {
+        lambda_[static_cast<std::size_t>(j)] -= t * r_[j];
+      }
+      lambda_p += t;
+      if (t2 <= t1) {
+        lambda_[static_cast<std::size_t>(q_)] = lambda_p;
+        active_[static_cast<std::size_t>(q_)] = p;
+        add_constraint();
+        is_active_[static_cast<std::size_t>(p)] = 1;
+        if (!from_warm && ++iterations > iteration_limit) {
+          return GiOutcome::kIterationLimit;
+        }
+        break;
+      }
+      is_active_[static_cast<std::size_t>(active_[static_cast<std::size_t>(k_drop)])] = 0;
+      drop_constraint(k_drop);
+      from_warm = false;
+      if (++iterations > iteration_limit) {
+        return GiOutcome::kIterationLimit;
+      }
+    }
+  }
+}
+
+void DualActiveSet::add_constraint() noexcept {
+  const int n = n_;
+  // Zero d[q+1..n) from the bottom by rotations applied to the columns of J.
+  for (int j = n - 1; j > q_; --j) {
+    double c = 0.0;
+    double s = 0.0;
+    if (!givens(d_[j - 1], d_[j], c, s)) {
+      continue;
+    }
+    d_[j - 1] = c * d_[j - 1] + s * d_[j];
+    d_[j] = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double a = J_(i, j - 1);
+      const double b = J_(i, j);
+      J_(i, j - 1) = c * a + s * b;
+      J_(i, j) = -s * a + c * b;
+    }
+  }
+  for (int i = 0; i <= q_; ++i) {
+    R_(i, q_) = d_[i];
+  }
+  ++q_;
+}
+
+void DualActiveSet::drop_constraint(int k) noexcept {
+  const int n = n_;
+  for (int j = k; j < q_ - 1; ++j) {
+    const auto js = static_cast<std::size_t>(j);
+    active_[js] = active_[js + 1];
+    lambda_[js] = lambda_[js + 1];
+    for (int i = 0; i <= j + 1; ++i) {
+      R_(i, j) = R_(i, j + 1);
+    }
+  }
+  --q_;
+  for (int i = 0; i < n; ++i) {
+    R_(i, q_) = 0.0;
+  }
+  // Restore the triangle: rotate rows j, j+1 to zero R(j+1, j).
+  for (int j = k; j < q_; ++j) {
+    double c = 0.0;
+    double s = 0.0;
+    if (!givens(R_(j, j), R_(j + 1, j), c, s)) {
+      continue;
+    }
+    for (int l = j; l < q_; ++l) {
+      const double a = R_(j, l);
+      const double b = R_(j + 1, l);
+      R_(j, l) = c * a + s * b;
+      R_(j + 1, l) = -s * a + c * b;
+    }
+    R_(j + 1, j) = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double a = J_(i, j);
+      const double b = J_(i, j + 1);
+      J_(i, j) = c * a + s * b;
+      J_(i, j + 1) = -s * a + c * b;
+    }
+  }
+}
+
+}  // namespace cbfstl::qp::internal

@@ -1,0 +1,532 @@
+/// \file
+/// The method (see docs/design/qp-solver.md):
+///
+/// 1. Linear rows, box bounds and cones with d = 0 (which are the equalities C u + c = 0)
+///    are handled by the Goldfarb-Idnani dual active-set method (DualActiveSet): exact in
+///    finitely many steps for strictly convex H, robust to duplicate, parallel and
+///    dependent rows (a dependent normal triggers a pure dual step, never a singular
+///    factorisation) and it detects infeasibility exactly.
+/// 2. Each cone with d > 0 is handled exactly through its squared form
+///    ||C u + c||^2 <= d^2 with multiplier mu >= 0: for fixed mu the problem is the linear
+///    QP with H + 2 mu C^T C and f + 2 mu C^T c, whose solution u(mu) is unique and
+///    continuous, and phi(mu) = ||C u(mu) + c|| - d is non-increasing (it is the derivative
+///    of the concave dual function). The cone's mu solves phi(mu) = 0 (or mu = 0 with
+///    phi(0) <= 0). We find it by Newton on psi(mu) = 1/||C u(mu) + c|| - 1/d (nearly
+///    linear in mu, exactly so for a pure projection; More-Sorensen) with the derivative
+///    from the active set's reduced inverse Hessian, safeguarded by a bisection bracket, to
+///    |phi| <= 1e-12 max(1, d). Each evaluation re-runs step 1 warm-started from the
+///    previous active set. Two cones nest: the outer mu's Newton slope is the Schur
+///    complement that keeps the inner cone on its boundary. A cone whose mu would exceed
+///    1e10 times its natural scale while still violated is unreachable (infeasible).
+/// 3. Infeasible rows: bisection on the relaxation t of the scaled rows
+///    a_i u / ||a_i|| >= b_i / ||a_i|| - t, with steps 1-2 as the feasibility oracle, from
+///    [0, violation at the solution of the box and cones alone] down to 1e-13 (1 + t);
+///    the answer is the solution of the QP relaxed by the smallest feasible t found, which
+///    is the least-violation point with ties broken by the objective.
+
+#include "cbfstl/qp/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "cbfstl/error.hpp"
+#include "qp/constraint_set.hpp"
+#include "qp/dual_active_set.hpp"
+#include "qp/residuals.hpp"
+
+namespace cbfstl::qp {
+
+void SolverSettings::validate() const {
+  if (max_iterations < 1) {
+    throw Error("qp.settings.max_iterations = " + std::to_string(max_iterations) +
+                ": must be >= 1");
+  }
+  if (!(feasibility_tolerance > 0.0 && feasibility_tolerance <= 1e-3)) {
+    throw Error("qp.settings.feasibility_tolerance = " + std::to_string(feasibility_tolerance) +
+                ": must be in (0, 1e-3]");
+  }
+}
+
+namespace {
+
+using internal::GiOutcome;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kConeTolerance = 1e-14;        // |phi| / max(1, d) at which mu is accepted
+constexpr double kConeStagnation = 1e-11;       // |phi| / max(1, d) accepted once Newton stalls
+constexpr double kExpansion = 100.0;            // growth of mu while no upper bracket is known
+constexpr double kGeometric = 16.0;             // bracket ratio above which bisection is geometric
+constexpr double kMuCap = 1e10;                 // mu beyond kMuCap * natural scale: unreachable
+constexpr double kSymmetry = 1e-12;             // |H - H^T| relative to max |H|
+constexpr double kPivotRatio = 1e-14;           // Cholesky pivot relative to max H_ii
+constexpr double kRelaxationTolerance = 1e-13;  // bisection width on t, relative
+constexpr double kRelaxationMargin = 1e-10;     // added to the least t found, relative
+constexpr int kMaxBisections = 200;
+
+bool finite(double x) noexcept { return std::isfinite(x); }
+
+template <typename Derived>
+bool all_finite(const Eigen::DenseBase<Derived>& m) noexcept {
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      if (!finite(m(i, j))) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+struct Solver::Workspace {
+  Workspace(const Capacity& cap, const SolverSettings& s)
+      : capacity(cap),
+        settings(s),
+        set(cap),
+        gi(cap.max_rows + 2 * cap.num_variables + internal::kMaxEqualities) {}
+
+  [[nodiscard]] bool valid(const Problem& p, const Result& result) noexcept;
+  [[nodiscard]] bool prepare_cones() noexcept;
+  GiOutcome evaluate() noexcept;
+  bool factor_mu() noexcept;  // factors H + sum 2 mu C^T C into gi
+  GiOutcome solve_level(int level) noexcept;
+  GiOutcome solve_qp(double shift, bool rows) noexcept;
+  double cone_gap(int k) noexcept;
+  void fill(Result& result, Status status, double relaxation) noexcept;
+  void fill_point(Result& result, Status status, const Vector& u) noexcept;
+
+  Capacity capacity;
+  SolverSettings settings;
+  internal::ConstraintSet set;
+  internal::DualActiveSet gi;
+  const Problem* problem = nullptr;
+  int n = 0;
+  Matrix H;  // symmetrised problem H
+  Matrix H_mu;
+  Vector f_mu;
+  Vector residual;
+  std::array<Vector, kMaxCones> gradient;  // C_k^T (C_k u + c_k)
+  std::array<double, kMaxCones> norm{};    // ||C_k u + c_k||
+  std::array<double, kMaxCones> mu{};
+  std::array<double, kMaxCones> mu_scale{};
+  std::array<int, kMaxCones> soc{};
+  int num_soc = 0;
+  std::array<int, kMaxVariables> warm{};
+  int num_warm = 0;
+  std::array<double, kMaxCones> warm_mu{};
+  int shape_n = -1;
+  int shape_m = -1;
+  int shape_cones = -1;
+  int iterations = 0;
+  int iteration_limit = 0;
+  bool capped = false;      // some cone's mu hit the cap during the last solve_qp
+  bool gi_holds_h = false;  // gi's factorisation is that of H itself (all mu = 0)
+};
+
+bool Solver::Workspace::valid(const Problem& p, const Result& result) noexcept {
+  n = p.num_variables();
+  const int m = p.num_rows();
+  if (n > capacity.num_variables || m > capacity.max_rows || p.num_cones() > capacity.max_cones ||
+      result.row_multipliers.size() < m) {
+    return false;
+  }
+  if (p.H.rows() != n || p.H.cols() != n || p.f.size() != n || p.A.cols() != n || p.A.rows() < m ||
+      p.b.size() < m || p.lower.size() != n || p.upper.size() != n) {
+    return false;
+  }
+  if (!all_finite(p.H) || !all_finite(p.f)) {
+    return false;  // A and b: in ConstraintSet::prepare
+  }
+  for (int j = 0; j < n; ++j) {
+    const double lo = p.lower[j];
+    const double up = p.upper[j];
+    if (std::isnan(lo) || std::isnan(up) || lo == kInf || up == -kInf || lo > up) {
+      return false;
+    }
+  }
+  for (int k = 0; k < p.num_cones(); ++k) {
+    const Cone& cone = p.cones[static_cast<std::size_t>(k)];
+    if (cone.C.cols() != n || cone.C.rows() != cone.c.size() || !all_finite(cone.C) ||
+        !all_finite(cone.c) || !finite(cone.d) || cone.d < 0.0) {
+      return false;
+    }
+  }
+  const double max_h = p.H.cwiseAbs().maxCoeff();
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < i; ++j) {
+      if (std::abs(p.H(i, j) - p.H(j, i)) > kSymmetry * max_h) {
+        return false;
+      }
+    }
+  }
+  H = 0.5 * (p.H + p.H.transpose());
+  f_mu = p.f;
+  gi_holds_h = gi.factor(H, f_mu, kPivotRatio);
+  return gi_holds_h;
+}
+
+bool Solver::Workspace::prepare_cones() noexcept {
+  num_soc = 0;
+  bool consistent = true;
+  const double max_h = H.cwiseAbs().maxCoeff();
+  for (int k = 0; k < problem->num_cones(); ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    const Cone& cone = problem->cones[ks];
+    gradient[ks].setZero(n);
+    if (cone.d == 0.0) {
+      continue;  // equalities, in the constraint set
+    }
+    const double c_norm2 = cone.C.squaredNorm();
+    if (c_norm2 == 0.0) {
+      // ||c|| <= d does not depend on u.
+      consistent = consistent && cone.c.norm() <= cone.d * (1.0 + settings.feasibility_tolerance);
+      continue;
+    }
+    mu_scale[ks] = (1.0 + max_h) / (2.0 * c_norm2);
+    soc[static_cast<std::size_t>(num_soc++)] = k;
+  }
+  return consistent;
+}
+
+double Solver::Workspace::cone_gap(int k) noexcept {
+  const auto ks = static_cast<std::size_t>(k);
+  const Cone& cone = problem->cones[ks];
+  const Vector& u = gi.u();
+  const int rows = static_cast<int>(cone.C.rows());
+  residual.resize(rows);
+  double sum = 0.0;
+  for (int j = 0; j < rows; ++j) {
+    double r = cone.c[j];
+    for (int v = 0; v < n; ++v) {
+      r += cone.C(j, v) * u[v];
+    }
+    residual[j] = r;
+    sum += r * r;
+  }
+  Vector& g = gradient[ks];
+  for (int v = 0; v < n; ++v) {
+    double s = 0.0;
+    for (int j = 0; j < rows; ++j) {
+      s += cone.C(j, v) * residual[j];
+    }
+    g[v] = s;
+  }
+  norm[ks] = std::sqrt(sum);
+  return norm[ks] - cone.d;
+}
+
+GiOutcome Solver::Workspace::evaluate() noexcept {
+  bool plain = true;
+  for (int l = 0; l < num_soc; ++l) {
+    plain = plain && mu[static_cast<std::size_t>(soc[static_cast<std::size_t>(l)])] <= 0.0;
+  }
+  if (!(plain && gi_holds_h)) {
+    gi_holds_h = false;  // a failed factorisation leaves gi unusable
+    if (!factor_mu()) {
+      return GiOutcome::kInfeasible;
+    }
+    gi_holds_h = plain;
+  }
+  const GiOutcome outcome = gi.solve(set, warm.data(), num_warm, iteration_limit, iterations);
+  if (outcome == GiOutcome::kOptimal) {
+    num_warm = gi.num_active();
+    for (int j = 0; j < num_warm; ++j) {
+      warm[static_cast<std::size_t>(j)] = gi.active(j);
+    }
+  }
+  return outcome;
+}
+
+bool Solver::Workspace::factor_mu() noexcept {
+  H_mu = H;
+  f_mu = problem->f;
+  for (int l = 0; l < num_soc; ++l) {
+    const auto k = static_cast<std::size_t>(soc[static_cast<std::size_t>(l)]);
+    if (mu[k] <= 0.0) {
+      continue;
+    }
+    const Cone& cone = problem->cones[k];
+    const double w = 2.0 * mu[k];
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) {
+        H_mu(a, b) += w * cone.C.col(a).dot(cone.C.col(b));
+      }
+      f_mu[a] += w * cone.C.col(a).dot(cone.c);
+    }
+  }
+  return gi.factor(H_mu, f_mu, 0.0);
+}
+
+GiOutcome Solver::Workspace::solve_level(int level) noexcept {
+  if (level == num_soc) {
+    return evaluate();
+  }
+  const int k = soc[static_cast<std::size_t>(level)];
+  const auto ks = static_cast<std::size_t>(k);
+  const double d = problem->cones[ks].d;
+  const double tolerance = kConeTolerance * std::max(1.0, d);
+  const double cap = kMuCap * mu_scale[ks];
+  double lo = 0.0;
+  double hi = kInf;
+  bool zero_done = false;
+  double& mu_k = mu[ks];
+  mu_k = std::clamp(mu_k, 0.0, cap);
+  for (;;) {
+    const GiOutcome outcome = solve_level(level + 1);
+    if (outcome != GiOutcome::kOptimal) {
+      return outcome;
+    }
+    const double gap = cone_gap(k);
+    zero_done = zero_done || mu_k == 0.0;
+    if (gap <= tolerance && (mu_k == 0.0 || gap >= -tolerance)) {
+      return GiOutcome::kOptimal;
+    }
+    (gap > 0.0 ? lo : hi) = mu_k;
+    if (lo >= cap) {
+      // No finite multiplier: the cone only touches the rest (accepted within tolerance)
+      // or misses it.
+      capped = true;
+      return gap <= settings.feasibility_tolerance * (1.0 + d) ? GiOutcome::kOptimal
+                                                               : GiOutcome::kInfeasible;
+    }
+    if (hi < kInf && hi - lo <= 4.0 * kEps * hi) {
+      return GiOutcome::kOptimal;  // phi is continuous: the root is pinned to rounding
+    }
+    // Newton on psi = 1/||r|| - 1/d: psi' = 2 g^T G g / ||r||^3, G the reduced inverse
+    // Hessian, less the part an inner active cone takes back to stay on its boundary.
+    double slope = gi.reduced_product(gradient[ks], gradient[ks]);
+    for (int l = level + 1; l < num_soc; ++l) {
+      const auto k2 = static_cast<std::size_t>(soc[static_cast<std::size_t>(l)]);
+      if (mu[k2] > 0.0) {
+        const double m12 = gi.reduced_product(gradient[ks], gradient[k2]);
+        const double m22 = gi.reduced_product(gradient[k2], gradient[k2]);
+        if (m22 > 0.0) {
+          slope -= m12 * m12 / m22;
+        }
+      }
+    }
+    const double r = norm[ks];
+    double next = std::numeric_limits<double>::quiet_NaN();
+    if (r > 0.0 && slope > 0.0) {
+      next = mu_k + (1.0 / d - 1.0 / r) * r * r * r / (2.0 * slope);
+    }
+    if (std::abs(next - mu_k) <= 4.0 * kEps * mu_k) {
+      if (std::abs(gap) <= kConeStagnation * std::max(1.0, d)) {
+        return GiOutcome::kOptimal;  // Newton has converged to rounding
+      }
+      next = std::numeric_limits<double>::quiet_NaN();  // stalled far from the root
+    }
+    if (!(next > lo && next < hi)) {
+      if (hi == kInf) {
+        // No usable slope (the active rows pin u along C): only the multipliers move with
+        // mu, so jump far to reach the next active-set change or the cap quickly.
+        next = std::max(kExpansion * lo, mu_scale[ks]);
+      } else if (lo == 0.0 && !zero_done) {
+        next = 0.0;
+      } else if (lo == 0.0 && hi > kGeometric * mu_scale[ks]) {
+        next = hi / kGeometric;
+      } else if (lo > 0.0 && hi > kGeometric * lo) {
+        next = std::sqrt(lo * hi);  // brackets spanning decades shrink geometrically
+      } else {
+        next = 0.5 * (lo + hi);
+      }
+    }
+    next = std::min(next, cap);
+    if (++iterations > iteration_limit) {
+      return GiOutcome::kIterationLimit;
+    }
+    mu_k = next;
+  }
+}
+
+GiOutcome Solver::Workspace::solve_qp(double shift, bool rows) noexcept {
+  set.set_shift(shift);
+  set.set_rows_enabled(rows);
+  iteration_limit = iterations + settings.max_iterations;
+  capped = false;
+  return solve_level(0);
+}
+
+void Solver::Workspace::fill_point(Result& result, Status status, const Vector& u) noexcept {
+  result.status = status;
+  result.u = u;
+  result.objective = 0.5 * u.dot(problem->H * u) + problem->f.dot(u);
+  result.iterations = iterations;
+  result.row_multipliers.head(problem->num_rows()).setZero();
+  result.bound_multipliers.setZero(n);
+  result.cone_multipliers.fill(0.0);
+  for (int k = 0; k < kMaxCones; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    result.cone_duals[ks].setZero(k < problem->num_cones() ? problem->cones[ks].c.size() : 0);
+  }
+  result.num_active = 0;
+  result.relaxation = 0.0;
+  internal::compute_residuals(*problem, result, &set.inv_norms());
+}
+
+void Solver::Workspace::fill(Result& result, Status status, double relaxation) noexcept {
+  fill_point(result, status, gi.u());
+  result.relaxation = relaxation;
+  std::array<bool, kMaxCones> cone_active{};
+  const int m = problem->num_rows();
+  for (int j = 0; j < gi.num_active(); ++j) {
+    const int p = gi.active(j);
+    const double lambda = gi.multiplier(j);
+    ActiveConstraint entry;
+    if (p < m) {
+      result.row_multipliers[p] = lambda * set.inv_norm(p);
+      entry = {ConstraintKind::kRow, p};
+    } else if (p < m + n) {
+      result.bound_multipliers[p - m] += lambda;
+      entry = {ConstraintKind::kLower, p - m};
+    } else if (p < m + 2 * n) {
+      result.bound_multipliers[p - m - n] -= lambda;
+      entry = {ConstraintKind::kUpper, p - m - n};
+    } else {
+      const auto k = static_cast<std::size_t>(set.equality_cone(p));
+      result.cone_duals[k][set.equality_row(p)] -= lambda * set.equality_scale(p);
+      cone_active[k] = true;
+      continue;
+    }
+    result.active[static_cast<std::size_t>(result.num_active++)] = entry;
+  }
+  for (int l = 0; l < num_soc; ++l) {
+    const auto k = static_cast<std::size_t>(soc[static_cast<std::size_t>(l)]);
+    if (mu[k] > 0.0) {
+      cone_gap(static_cast<int>(k));
+      result.cone_duals[k] = 2.0 * mu[k] * residual;
+      cone_active[k] = true;
+    }
+  }
+  for (int k = 0; k < problem->num_cones(); ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    if (cone_active[ks]) {
+      result.cone_multipliers[ks] = result.cone_duals[ks].norm();
+      result.active[static_cast<std::size_t>(result.num_active++)] = {ConstraintKind::kCone, k};
+    }
+  }
+  internal::compute_residuals(*problem, result, &set.inv_norms());
+}
+
+Solver::Solver(const Capacity& capacity, const SolverSettings& settings) {
+  capacity.validate();
+  settings.validate();
+  workspace_ = std::make_unique<Workspace>(capacity, settings);
+}
+
+Solver::~Solver() = default;
+Solver::Solver(Solver&&) noexcept = default;
+Solver& Solver::operator=(Solver&&) noexcept = default;
+
+const SolverSettings& Solver::settings() const noexcept { return workspace_->settings; }
+
+void Solver::reset() noexcept {
+  Workspace& ws = *workspace_;
+  ws.num_warm = 0;
+  ws.warm_mu.fill(0.0);
+  ws.shape_n = -1;
+}
+
+namespace {
+void fill_invalid(const Problem& problem, Result& result) noexcept {
+  result.status = Status::kInvalidInput;
+  result.u.setZero(std::min(problem.num_variables(), kMaxVariables));
+  result.objective = 0.0;
+  result.iterations = 0;
+  result.num_active = 0;
+  result.primal_residual = kInf;
+  result.dual_residual = kInf;
+  result.complementarity = kInf;
+  result.relaxation = 0.0;
+}
+}  // namespace
+
+Status Solver::solve(const Problem& problem, Result& result) noexcept {
+  Workspace& ws = *workspace_;
+  ws.problem = &problem;
+  ws.iterations = 0;
+  if (!ws.valid(problem, result)) {
+    fill_invalid(problem, result);
+    return result.status;
+  }
+  const int m = problem.num_rows();
+  if (!ws.settings.warm_start || ws.shape_n != ws.n || ws.shape_m != m ||
+      ws.shape_cones != problem.num_cones()) {
+    ws.num_warm = 0;
+    ws.warm_mu.fill(0.0);
+    ws.shape_n = ws.n;
+    ws.shape_m = m;
+    ws.shape_cones = problem.num_cones();
+  }
+  ws.mu = ws.warm_mu;
+  const double tol = ws.settings.feasibility_tolerance;
+  const bool equalities_consistent = ws.set.prepare(problem, tol);
+  if (!ws.set.finite_rows()) {
+    fill_invalid(problem, result);
+    return result.status;
+  }
+  const bool hard_consistent = equalities_consistent && ws.prepare_cones();
+  bool zero_rows_hold = true;
+  for (int i = 0; i < m; ++i) {
+    zero_rows_hold = zero_rows_hold && (!ws.set.is_zero_row(i) || problem.b[i] <= tol);
+  }
+
+  Status status = Status::kInfeasible;
+  GiOutcome outcome = GiOutcome::kInfeasible;
+  if (hard_consistent) {
+    outcome = ws.solve_qp(0.0, true);
+    if (outcome == GiOutcome::kOptimal) {
+      status = zero_rows_hold ? Status::kSolved : Status::kInfeasible;
+      ws.fill(result, status, 0.0);
+    } else if (outcome == GiOutcome::kInfeasible) {
+      outcome = ws.solve_qp(0.0, false);
+      if (outcome == GiOutcome::kOptimal) {
+        // Rows alone are the conflict: bisect on their relaxation.
+        double lo = 0.0;
+        double hi = std::max(0.0, internal::max_row_violation(problem, ws.gi.u()));
+        std::array<double, kMaxCones> hi_mu = ws.mu;
+        for (int step = 0; step < kMaxBisections && hi - lo > kRelaxationTolerance * (1.0 + hi);
+             ++step) {
+          // Feasible only with finite cone multipliers, so that the answer has a KKT
+          // certificate; the margin keeps those multipliers moderate where a cone touches.
+          const double mid = 0.5 * (lo + hi);
+          if (ws.solve_qp(mid, true) == GiOutcome::kOptimal && !ws.capped) {
+            hi = mid;
+            hi_mu = ws.mu;
+          } else {
+            lo = mid;
+            ws.mu = hi_mu;  // a capped mu is a poor start for the next try
+          }
+        }
+        hi += kRelaxationMargin * (1.0 + hi);
+        ws.mu = hi_mu;
+        outcome = ws.solve_qp(hi, true);
+        if (outcome == GiOutcome::kOptimal) {
+          ws.fill(result, Status::kInfeasible, hi);
+        }
+      }
+    }
+  }
+  if (outcome == GiOutcome::kIterationLimit) {
+    // Give the caller a point within the box and the cones when one is at hand.
+    ws.iterations = 0;
+    if (hard_consistent && ws.solve_qp(0.0, false) == GiOutcome::kOptimal) {
+      ws.fill_point(result, Status::kIterationLimit, ws.gi.u());
+    } else {
+      ws.fill_point(result, Status::kIterationLimit,
+                    ws.gi.u().cwiseMax(problem.lower).cwiseMin(problem.upper));
+    }
+  } else if (outcome == GiOutcome::kInfeasible) {
+    // The box and the cones alone are empty.
+    ws.fill_point(result, Status::kInfeasible,
+                  ws.gi.u().cwiseMax(problem.lower).cwiseMin(problem.upper));
+  }
+  ws.warm_mu = ws.mu;
+  return result.status;
+}
+
+}  // namespace cbfstl::qp

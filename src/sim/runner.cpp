@@ -1,0 +1,147 @@
+#include "cbfstl/sim/runner.hpp"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "cbfstl/error.hpp"
+#include "sim/format.hpp"
+
+namespace cbfstl::sim {
+namespace {
+
+using internal::format_number;
+
+void require(bool ok, const char* field, double value, const char* rule) {
+  if (!ok) {
+    throw Error(std::string("runner.") + field + " = " + format_number(value) + ": " + rule);
+  }
+}
+
+// Step counts beyond this are a typo in duration or period, not a simulation (10^8 records
+// would be tens of gigabytes).
+constexpr double kMaxSteps = 1e8;
+
+}  // namespace
+
+void RunnerSettings::validate() const {
+  require(std::isfinite(period) && period > 0.0, "period", period, "must be > 0");
+  require(std::isfinite(duration) && duration >= 0.0, "duration", duration, "must be >= 0");
+  require(duration / period <= kMaxSteps, "duration", duration,
+          "too many steps for the period (more than 1e8)");
+  require(std::isfinite(start_time), "start_time", start_time, "must be finite");
+  require(std::isfinite(user_radius) && user_radius > 0.0, "user_radius", user_radius,
+          "must be > 0");
+}
+
+Runner::Runner(control::Controller& controller, const Crowd& crowd,
+               const FollowerSettings& follower, const DetectionSettings& detection,
+               const RunnerSettings& settings, Mission* mission)
+    : controller_(controller),
+      crowd_(crowd),
+      mission_(mission),
+      settings_(settings),
+      follower_(follower),
+      detector_(detection),
+      fov_(controller.settings().fov),
+      people_(static_cast<std::size_t>(crowd.size()) + 1) {
+  settings_.validate();
+}
+
+int Runner::num_steps() const noexcept {
+  return static_cast<int>(std::lround(settings_.duration / settings_.period)) + 1;
+}
+
+Trace Runner::run(const RunnerInitial& initial) {
+  controller_.reset();
+  rng_.seed(settings_.seed);
+  detector_.reset();
+  follower_.set_state(initial.user);
+  robot_ = initial.robot;
+  if (mission_ != nullptr) mission_->reset();
+  controller_.set_stl_barrier(mission_ != nullptr ? mission_->barrier() : nullptr);
+
+  Trace trace(static_cast<std::size_t>(num_steps()));
+  for (int k = 0; k < num_steps(); ++k) step(k, trace[static_cast<std::size_t>(k)]);
+  return trace;
+}
+
+void Runner::step(int k, TraceRecord& record) noexcept {
+  const double t = settings_.start_time + k * settings_.period;
+  const FollowerState& user = follower_.state();
+  const cbf::User perceived = follower_.observe();
+
+  if (const auto detected_at = detector_.update(t, robot_, user.position)) {
+    if (mission_ != nullptr) mission_->on_detection(*detected_at);
+  }
+
+  const std::size_t crowd_size = static_cast<std::size_t>(crowd_.size());
+  auto num_people =
+      static_cast<std::size_t>(crowd_.fill(t, std::span<cbf::Person>(people_.data(), crowd_size)));
+  control::Observation observation;
+  observation.time = t;
+  observation.state = robot_;
+  if (detector_.detected()) {
+    observation.user = perceived;
+  } else if (settings_.undetected_user_as_pedestrian) {
+    people_[num_people++] = cbf::Person{user.position, user.velocity, settings_.user_radius};
+  }
+  observation.people = std::span<const cbf::Person>(people_.data(), num_people);
+
+  if (settings_.record_step_time) {
+    const auto start = std::chrono::steady_clock::now();
+    controller_.step(observation, result_);
+    const auto stop = std::chrono::steady_clock::now();
+    record.step_time_us = std::chrono::duration<double, std::micro>(stop - start).count();
+  } else {
+    controller_.step(observation, result_);
+    record.step_time_us = kNaN;
+  }
+
+  record.time = t;
+  record.robot = robot_;
+  record.input = result_.input;
+  record.twist = result_.twist;
+  record.planar_speed = result_.planar_speed;
+  record.user_position = user.position;
+  record.user_velocity = user.velocity;
+  record.user_heading = user.heading;
+  record.detected = detector_.detected();
+  record.spec_clock = detector_.detected() ? t - *detector_.detection_time() : kNaN;
+  for (int i = 0; i < control::kNumTermKinds; ++i) {
+    const auto kind = static_cast<control::TermKind>(i);
+    record.min_barrier[static_cast<std::size_t>(i)] = result_.term(kind).min_barrier;
+    record.term_rows[static_cast<std::size_t>(i)] = result_.term(kind).rows;
+  }
+
+  // The FOV sector rows for the true user, whether or not the controller enforced them.
+  std::array<cbf::BarrierSample, 4> fov_rows;
+  cbf::TermInput fov_input;
+  fov_input.x = robot_;
+  fov_input.t = t;
+  fov_input.user = &perceived;
+  const int written = fov_.write(fov_input, fov_rows);
+  record.fov_h1 = written >= 1 ? fov_rows[0].h : kNaN;
+  record.fov_h2 = written >= 2 ? fov_rows[1].h : kNaN;
+  record.user_distance = cbf::FieldOfViewTerm::relative_position(robot_, user.position).norm();
+
+  record.stl_slack = result_.stl_slack;
+  record.fov_slack = result_.fov_slack;
+  record.status = result_.status;
+  record.num_active = result_.num_active;
+  format_active_rows(result_, record.active_text);
+  record.iterations = result_.iterations;
+  record.people_observed = static_cast<int>(num_people);
+  record.people_dropped = result_.people_dropped;
+  record.num_tasks = 0;
+  if (mission_ != nullptr) mission_->on_step(t, robot_, perceived, record);
+
+  // Zero-order hold: the command is held over [t, t + T); the user reacts to the robot pose
+  // at the start of the step.
+  const model::State robot_before = robot_;
+  robot_ = controller_.model().integrate(robot_, result_.input, settings_.period);
+  follower_.step(robot_before, settings_.period, rng_);
+}
+
+}  // namespace cbfstl::sim

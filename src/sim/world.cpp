@@ -1,0 +1,171 @@
+#include "cbfstl/sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cbfstl/error.hpp"
+#include "sim/format.hpp"
+#include "sim/suggest.hpp"
+
+namespace cbfstl::sim {
+namespace {
+
+using internal::format_number;
+using internal::format_point;
+
+void require_finite(const std::string& field, const Eigen::Vector2d& p) {
+  if (!p.allFinite()) throw Error(field + " = " + format_point(p) + ": must be finite");
+}
+
+// Twice the signed area: > 0 for counter-clockwise vertices.
+double twice_signed_area(const std::vector<Eigen::Vector2d>& v) {
+  double area = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Eigen::Vector2d& a = v[i];
+    const Eigen::Vector2d& b = v[(i + 1) % v.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  return area;
+}
+
+template <class Map>
+std::vector<std::string> keys(const Map& map) {
+  std::vector<std::string> names;
+  names.reserve(map.size());
+  for (const auto& entry : map) names.push_back(entry.first);
+  return names;
+}
+
+void require_new_name(const char* what, const std::string& name, bool exists) {
+  if (name.empty()) throw Error(std::string("world.") + what + ": empty name");
+  if (exists) throw Error(std::string("world.") + what + ": duplicate name '" + name + "'");
+}
+
+}  // namespace
+
+bool Region::contains(const Eigen::Vector2d& p) const noexcept {
+  // Even-odd crossing test on a ray towards +x; points on an edge count as inside.
+  bool inside = false;
+  const std::size_t n = vertices.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Eigen::Vector2d& a = vertices[i];
+    const Eigen::Vector2d& b = vertices[j];
+    const Eigen::Vector2d ab = b - a;
+    const Eigen::Vector2d ap = p - a;
+    const double cross = ab.x() * ap.y() - ab.y() * ap.x();
+    const double along = ab.dot(ap);
+    if (cross == 0.0 && along >= 0.0 && along <= ab.squaredNorm()) return true;
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const double x_cross = a.x() + (p.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+      if (p.x() < x_cross) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+void World::add_disc(const cbf::Disc& disc) {
+  const std::string field = "world.discs[" + std::to_string(obstacles_.discs.size()) + "]";
+  require_finite(field + ".center", disc.center);
+  if (!(std::isfinite(disc.radius) && disc.radius > 0.0)) {
+    throw Error(field + ".radius = " + format_number(disc.radius) + ": must be > 0");
+  }
+  obstacles_.discs.push_back(disc);
+}
+
+void World::add_wall(std::span<const Eigen::Vector2d> polyline) {
+  const std::string field = "world.walls[" + std::to_string(num_walls_) + "]";
+  if (polyline.size() < 2) {
+    throw Error(field + ": " + std::to_string(polyline.size()) + " points: needs >= 2");
+  }
+  for (std::size_t i = 0; i < polyline.size(); ++i) {
+    require_finite(field + "[" + std::to_string(i) + "]", polyline[i]);
+    if (i > 0 && polyline[i] == polyline[i - 1]) {
+      throw Error(field + "[" + std::to_string(i) + "] = " + format_point(polyline[i]) +
+                  ": repeats the previous point");
+    }
+  }
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    obstacles_.segments.push_back(cbf::Segment{polyline[i - 1], polyline[i]});
+  }
+  ++num_walls_;
+}
+
+void World::add_polygon(cbf::ConvexPolygon polygon) {
+  const std::string field = "world.polygons[" + std::to_string(obstacles_.polygons.size()) + "]";
+  if (polygon.vertices.size() < 3) {
+    throw Error(field + ": " + std::to_string(polygon.vertices.size()) + " vertices: needs >= 3");
+  }
+  for (std::size_t i = 0; i < polygon.vertices.size(); ++i) {
+    require_finite(field + ".vertices[" + std::to_string(i) + "]", polygon.vertices[i]);
+  }
+  if (twice_signed_area(polygon.vertices) < 0.0) {
+    std::reverse(polygon.vertices.begin(), polygon.vertices.end());
+  }
+  obstacles_.polygons.push_back(std::move(polygon));
+}
+
+void World::add_place(std::string name, const Place& place) {
+  require_new_name("places", name, places_.contains(name));
+  if (!(std::isfinite(place.x) && std::isfinite(place.y) && std::isfinite(place.theta))) {
+    throw Error("world.places." + name + " = (" + format_number(place.x) + ", " +
+                format_number(place.y) + ", " + format_number(place.theta) + "): must be finite");
+  }
+  places_.emplace(std::move(name), place);
+}
+
+void World::add_region(std::string name, Region region) {
+  require_new_name("regions", name, regions_.contains(name));
+  if (region.vertices.size() < 3) {
+    throw Error("world.regions." + name + ": " + std::to_string(region.vertices.size()) +
+                " vertices: needs >= 3");
+  }
+  for (std::size_t i = 0; i < region.vertices.size(); ++i) {
+    require_finite("world.regions." + name + ".vertices[" + std::to_string(i) + "]",
+                   region.vertices[i]);
+  }
+  regions_.emplace(std::move(name), std::move(region));
+}
+
+const Place& World::place(std::string_view name) const {
+  const auto it = places_.find(name);
+  if (it == places_.end()) {
+    throw Error(internal::unknown_name_message("world.places", name, keys(places_)));
+  }
+  return it->second;
+}
+
+const Region& World::region(std::string_view name) const {
+  const auto it = regions_.find(name);
+  if (it == regions_.end()) {
+    throw Error(internal::unknown_name_message("world.regions", name, keys(regions_)));
+  }
+  return it->second;
+}
+
+bool World::has_place(std::string_view name) const noexcept {
+  return places_.find(name) != places_.end();
+}
+
+bool World::has_region(std::string_view name) const noexcept {
+  return regions_.find(name) != regions_.end();
+}
+
+std::vector<std::string> World::place_names() const { return keys(places_); }
+std::vector<std::string> World::region_names() const { return keys(regions_); }
+
+double World::distance_to_obstacles(const Eigen::Vector2d& p) const noexcept {
+  double d = std::numeric_limits<double>::infinity();
+  for (const cbf::Disc& disc : obstacles_.discs) {
+    d = std::min(d, cbf::signed_distance(p, disc).distance);
+  }
+  for (const cbf::Segment& segment : obstacles_.segments) {
+    d = std::min(d, cbf::signed_distance(p, segment).distance);
+  }
+  for (const cbf::ConvexPolygon& polygon : obstacles_.polygons) {
+    d = std::min(d, cbf::signed_distance(p, polygon).distance);
+  }
+  return d;
+}
+
+}  // namespace cbfstl::sim

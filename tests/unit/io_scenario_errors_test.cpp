@@ -1,0 +1,125 @@
+// Scenario loading errors: FILE:LINE:COL (1-based), the field path, the bad value, and a
+// suggestion for unknown keys; library validation re-thrown at the offending line.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "cbfstl/io/scenario.hpp"
+
+namespace cbfstl::io {
+namespace {
+
+// The message of the cbfstl::Error that loading `text` throws ("" if none).
+std::string error_of(std::string_view text) {
+  try {
+    (void)load_scenario_text(text, "test.yaml");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(IoScenarioErrors, UnknownKeysAreNamedWithASuggestion) {
+  EXPECT_EQ(error_of("controller:\n  max_sped: 1\n"),
+            "test.yaml:2:3: controller.max_sped: unknown key (did you mean 'max_speed'?)");
+  EXPECT_EQ(error_of("name: x\nsimm: {}\n"),
+            "test.yaml:2:1: simm: unknown key (did you mean 'sim'?)");
+  EXPECT_EQ(error_of("controller:\n  fov: {widht: 1}\n"),
+            "test.yaml:2:9: controller.fov.widht: unknown key (did you mean 'width'?)");
+  // Nothing close: the known keys are listed.
+  EXPECT_EQ(error_of("sim: {zzzzzzzz: 1}\n"),
+            "test.yaml:1:7: sim.zzzzzzzz: unknown key (known keys: period duration start_time "
+            "seed record_step_time undetected_user_as_pedestrian user_radius)");
+  EXPECT_EQ(error_of("world:\n  places: {A: {x: 1, y: 2, heading: 0}}\n"),
+            "test.yaml:2:28: world.places.A.heading: unknown key (known keys: x y theta)");
+  EXPECT_EQ(error_of("sim: {seed: 1, seed: 2}\n"), "test.yaml:1:16: sim.seed: duplicate key");
+}
+
+TEST(IoScenarioErrors, BadValuesNameTheFieldAndTheValue) {
+  EXPECT_EQ(error_of("controller:\n  max_speed: fast\n"),
+            "test.yaml:2:14: controller.max_speed = fast: expected a number");
+  EXPECT_EQ(error_of("controller: {max_speed: \"1\"}"),
+            "test.yaml:1:25: controller.max_speed = 1: expected a number");
+  EXPECT_EQ(error_of("sim: {seed: -1}"),
+            "test.yaml:1:13: sim.seed = -1: must be in [0, 4294967295]");
+  EXPECT_EQ(error_of("controller: {solver: {max_iterations: 2.5}}"),
+            "test.yaml:1:39: controller.solver.max_iterations = 2.5: expected an integer");
+  EXPECT_EQ(error_of("controller: {enable_fov: yes}"),
+            "test.yaml:1:26: controller.enable_fov = yes: expected true or false");
+  EXPECT_EQ(error_of("controller: {fov: {width: 90 grad}}"),
+            "test.yaml:1:27: controller.fov.width = 90 grad: expected an angle: a number [rad] or "
+            "a number with a unit, e.g. '90 deg' or '1.5 rad'");
+  EXPECT_EQ(error_of("controller: {obstacle_mode: fold}"),
+            "test.yaml:1:29: controller.obstacle_mode = fold: expected one of separate, folded "
+            "(did you mean 'folded'?)");
+  EXPECT_EQ(error_of("robot: {model: omni4}"),
+            "test.yaml:1:16: robot.model = omni4: expected one of omni3, single_integrator (did "
+            "you mean 'omni3'?)");
+  EXPECT_EQ(error_of("controller: [1, 2]"),
+            "test.yaml:1:13: controller = [...]: expected a map of keys");
+  EXPECT_EQ(error_of("controller: {max_speed: .nan}"),
+            "test.yaml:1:25: controller.max_speed = .nan: expected a number");
+  EXPECT_EQ(error_of("controller: {max_speed: inf}"),
+            "test.yaml:1:25: controller.max_speed = inf: must be a finite number");
+  EXPECT_EQ(error_of("world: {discs: [{center: [1, 2, 3]}]}"),
+            "test.yaml:1:26: world.discs[0].center = [...]: expected a point [x, y]");
+}
+
+TEST(IoScenarioErrors, ValidationFailuresPointAtTheOffendingValue) {
+  EXPECT_EQ(error_of("controller:\n  stl_gain: 2\n  max_speed: -1\n"),
+            "test.yaml:3:14: controller.max_speed = -1: must be a finite number > 0");
+  // Nested struct messages (`people.robot_radius`) get the file's full path.
+  EXPECT_EQ(error_of("controller:\n  people:\n    robot_radius: -0.5\n"),
+            "test.yaml:3:19: controller.people.robot_radius = -0.5: must be > 0");
+  EXPECT_EQ(error_of("sim:\n  period: 0\n"), "test.yaml:2:11: sim.period = 0: must be > 0");
+  EXPECT_EQ(error_of("user:\n  follower: {max_speed: 0}\n"),
+            "test.yaml:2:25: user.follower.max_speed = 0: must be > 0");
+  EXPECT_EQ(error_of("robot:\n  omni3: {wheel_radius: -1}\n"),
+            "test.yaml:2:25: robot.omni3.wheel_radius = -1: must be > 0");
+  EXPECT_EQ(error_of("world:\n  discs:\n    - {center: [0, 0], radius: 0}\n"),
+            "test.yaml:3:32: world.discs[0].radius = 0: must be > 0");
+  EXPECT_EQ(error_of("specification: {barrier: {eta: 0}}"),
+            "test.yaml:1:32: specification.barrier.eta = 0: must be > 0");
+  // The speed of the last waypoint has no leg and is ignored; the first one's is checked.
+  EXPECT_EQ(error_of("pedestrians:\n  scripted:\n    - waypoints: [[0, 0], [1, 0, 0]]\n"), "");
+  EXPECT_EQ(error_of("pedestrians:\n  scripted:\n    - waypoints: [[0, 0, 0], [1, 0]]\n"),
+            "test.yaml:3:26: pedestrians.scripted[0].waypoints[0].speed = 0: must be > 0");
+  // A default speed from the entry is reported at the entry's `speed`.
+  EXPECT_EQ(error_of("pedestrians:\n  scripted:\n    - {speed: -1, waypoints: [[0, 0], [1, 0]]}\n"),
+            "test.yaml:3:15: pedestrians.scripted[0].speed = -1: must be > 0");
+}
+
+TEST(IoScenarioErrors, WorldAndReferenceErrors) {
+  EXPECT_THAT(error_of("world:\n  polygons:\n    - [[0, 0], [2, 0], [1, 0.2], [1, 2]]\n"),
+              ::testing::StartsWith("test.yaml:3:7: world.polygons[0]: not convex"));
+  EXPECT_EQ(error_of("world: {places: {Home: [0, 0]}}\nrobot: {initial: Hom}\n"),
+            "test.yaml:2:18: robot.initial = Hom: unknown name 'Hom' (did you mean 'Home'?)");
+  EXPECT_EQ(error_of("world: {walls: [[[0, 0], [0, 0]]]}"),
+            "test.yaml:1:17: world.walls[0][1] = (0, 0): repeats the previous point");
+  EXPECT_THAT(error_of("specification: {text: 'eventually dist(robot, Hom) < 1'}"),
+              ::testing::StartsWith("test.yaml:1:23: specification.text: spec:1:"));
+  EXPECT_THAT(error_of("specification: {file: no/such.stl}"),
+              ::testing::StartsWith(
+                  "test.yaml:1:23: specification.file = no/such.stl: no/such.stl: no such "
+                  "specification file"));
+  EXPECT_EQ(error_of("specification: {text: x > 0, file: a.stl}"),
+            "test.yaml:1:16: specification: give either text or file, not both");
+  EXPECT_EQ(error_of("pedestrians:\n  scripted:\n    - {position: [0, 0]}\n"),
+            "test.yaml:3:7: pedestrians.scripted[0]: missing key 'velocity'");
+  EXPECT_THAT(error_of("pedestrians: {tracks: [{file: missing.txt}]}"),
+              ::testing::StartsWith("test.yaml:1:31: pedestrians.tracks[0].file = missing.txt: "
+                                    "missing.txt: no such track file"));
+  EXPECT_EQ(error_of("pedestrians: {tracks: [{file: x.txt, frame_period: 0}]}"),
+            "test.yaml:1:52: pedestrians.tracks[0].frame_period = 0: must be a finite number > 0");
+}
+
+TEST(IoScenarioErrors, InvalidYamlIsPositioned) {
+  EXPECT_THAT(error_of("controller: {max_speed: 1\n"), ::testing::StartsWith("test.yaml:"));
+  EXPECT_THAT(error_of("controller: {max_speed: 1\n"), ::testing::HasSubstr("invalid YAML"));
+  EXPECT_EQ(error_of("- 1\n- 2\n"), "test.yaml:1:1: document = [...]: expected a map of keys");
+}
+
+}  // namespace
+}  // namespace cbfstl::io

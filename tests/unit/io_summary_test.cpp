@@ -1,0 +1,292 @@
+// The run summary: robustness evaluated at the specification's start (by hand on a 4-sample
+// trace), conjuncts and tasks with completion times, summary.json keys and values parsed
+// back, the terminal text, and every case of passed().
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cbfstl/error.hpp"
+#include "cbfstl/io/summary.hpp"
+#include "cbfstl/stl/parser.hpp"
+
+namespace cbfstl::io {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+const std::vector<std::string> kTasks = {"reach", "slow", "late"};
+
+// t = 0, 1, 2, 3; robot.x = t; robot.speed = 0.2 (t + 1); the user detected from t = 1.
+// Entries: reach active from t = 1 and done at t = 3; slow active, never done; late done at
+// t = 2 (it expired).
+sim::Trace ramp() {
+  sim::Trace trace(4);
+  for (int k = 0; k < 4; ++k) {
+    sim::TraceRecord& r = trace[static_cast<std::size_t>(k)];
+    r.time = k;
+    r.robot = model::State(k, 0.0, 0.0);
+    r.planar_speed = 0.2 * (k + 1);
+    r.detected = k >= 1;
+    r.spec_clock = k >= 1 ? k - 1.0 : std::nan("");
+    r.status = control::StepStatus::kSolved;
+    r.num_tasks = 3;
+    r.tasks[0] = {0, k >= 1, 0.0, 0.0, k >= 3};
+    r.tasks[1] = {1, true, 0.0, 0.0, false};
+    r.tasks[2] = {2, k >= 1, 0.0, 0.0, k >= 2};
+  }
+  return trace;
+}
+
+sim::Metrics hand_metrics() {
+  sim::Metrics m;
+  m.steps = 4;
+  m.min_obstacle_clearance = 0.5;
+  m.min_user_clearance = 0.25;
+  m.min_clearance = 0.25;
+  m.max_planar_speed = 0.8;
+  m.in_view_ratio = 0.75;
+  m.relaxed_steps = 2;
+  m.infeasible_steps = 1;
+  m.step_time_p50_us = 10.0;
+  m.step_time_p99_us = 20.0;
+  m.step_time_max_us = 30.0;
+  return m;
+}
+
+class IoSummary : public ::testing::Test {
+ protected:
+  IoSummary()
+      : spec_(
+            stl::parse_specification("eventually[0,2] robot.x > 2.5 and always robot.speed <= 1")) {
+    input_.scenario = "corridor";
+    input_.seed = 7;
+    input_.speed_cap_mps = 0.8;
+    input_.guiding_from_s = 1.0;
+    input_.specification = &spec_;
+    input_.tasks = {
+        {"reach", "eventually[0,2] robot.x > 2.5",
+         stl::parse_formula("eventually[0,2] robot.x > 2.5")},
+        {"slow", "always robot.speed <= 1", stl::parse_formula("always robot.speed <= 1")},
+        {"late", "eventually[0,1] robot.x > 2.5",
+         stl::parse_formula("eventually[0,1] robot.x > 2.5")}};
+    input_.spec_start = detection_time(trace_);
+  }
+
+  [[nodiscard]] RunSummary summary() const {
+    return summarize_run(input_, trace_, kTasks, hand_metrics());
+  }
+
+  sim::Trace trace_ = ramp();
+  stl::Specification spec_;
+  SummaryInput input_;
+};
+
+TEST_F(IoSummary, RobustnessIsEvaluatedWhenTheSpecificationStarts) {
+  EXPECT_EQ(detection_time(trace_), 1.0);
+  const RunSummary s = summary();
+  // At t = 1: F[0,2] x > 2.5 sees x = 1, 2, 3: 3 - 2.5; G speed <= 1 sees 0.4, 0.6, 0.8.
+  EXPECT_EQ(s.spec_start_s, 1.0);
+  EXPECT_EQ(s.robustness, std::min(3.0 - 2.5, 1.0 - 0.8));
+  EXPECT_TRUE(s.satisfied);
+  ASSERT_EQ(s.conjuncts.size(), 2u);
+  EXPECT_EQ(s.conjuncts[0].text, "eventually[0,2] robot.x > 2.5");
+  EXPECT_EQ(s.conjuncts[0].robustness, 3.0 - 2.5);
+  EXPECT_EQ(s.conjuncts[1].text, "always robot.speed <= 1");
+  EXPECT_EQ(s.conjuncts[1].robustness, 1.0 - 0.8);
+
+  // At t = 0 the eventually sees x = 0, 1, 2 only.
+  input_.spec_start = 0.0;
+  const RunSummary early = summary();
+  EXPECT_EQ(early.robustness, 2.0 - 2.5);
+  EXPECT_FALSE(early.satisfied);
+}
+
+TEST_F(IoSummary, TasksHaveRobustnessAndCompletionTimeWhenSatisfied) {
+  const RunSummary s = summary();
+  ASSERT_EQ(s.tasks.size(), 3u);
+  EXPECT_EQ(s.tasks[0].name, "reach");
+  EXPECT_EQ(s.tasks[0].source, "eventually[0,2] robot.x > 2.5");
+  EXPECT_EQ(s.tasks[0].robustness, 3.0 - 2.5);
+  EXPECT_TRUE(s.tasks[0].satisfied);
+  EXPECT_EQ(s.tasks[0].completion_time_s, 3.0);
+  EXPECT_TRUE(s.tasks[1].satisfied);  // satisfied but never done: no completion time
+  EXPECT_FALSE(s.tasks[1].completion_time_s.has_value());
+  EXPECT_EQ(s.tasks[2].robustness, 2.0 - 2.5);  // F[0,1] from t = 1 sees x = 1, 2
+  EXPECT_FALSE(s.tasks[2].satisfied);
+  EXPECT_FALSE(s.tasks[2].completion_time_s.has_value());  // done because it expired
+}
+
+TEST_F(IoSummary, SummaryJsonHasEveryKeyInAFixedOrder) {
+  const auto j = nlohmann::ordered_json::parse(summary_json(summary()));
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : j.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "cbfstl_version", "passed", "steps",
+                                            "duration_s", "stl", "safety", "speed", "fov",
+                                            "controller"}));
+  EXPECT_EQ(j["scenario"], "corridor");
+  EXPECT_EQ(j["seed"], 7);
+  EXPECT_EQ(j["cbfstl_version"], std::string(kVersion));
+  EXPECT_EQ(j["passed"], true);
+  EXPECT_EQ(j["steps"], 4);
+  EXPECT_EQ(j["duration_s"], 3.0);
+
+  const auto& stl = j["stl"];
+  EXPECT_EQ(stl["specification"], "eventually[0,2] robot.x > 2.5 and always robot.speed <= 1");
+  EXPECT_EQ(stl["evaluated_at_s"], 1.0);
+  EXPECT_EQ(stl["robustness"], std::min(3.0 - 2.5, 1.0 - 0.8));
+  EXPECT_EQ(stl["satisfied"], true);
+  ASSERT_EQ(stl["conjuncts"].size(), 2u);
+  EXPECT_EQ(stl["conjuncts"][1]["text"], "always robot.speed <= 1");
+  EXPECT_EQ(stl["conjuncts"][1]["robustness"], 1.0 - 0.8);
+  EXPECT_EQ(stl["conjuncts"][1]["satisfied"], true);
+  ASSERT_EQ(stl["tasks"].size(), 3u);
+  EXPECT_EQ(stl["tasks"][0]["name"], "reach");
+  EXPECT_EQ(stl["tasks"][0]["source"], "eventually[0,2] robot.x > 2.5");
+  EXPECT_EQ(stl["tasks"][0]["robustness"], 0.5);
+  EXPECT_EQ(stl["tasks"][0]["satisfied"], true);
+  EXPECT_EQ(stl["tasks"][0]["completion_time_s"], 3.0);
+  EXPECT_TRUE(stl["tasks"][1]["completion_time_s"].is_null());
+  EXPECT_EQ(stl["tasks"][2]["satisfied"], false);
+
+  EXPECT_EQ(j["safety"]["min_clearance_m"], 0.25);
+  EXPECT_EQ(j["safety"]["min_obstacle_clearance_m"], 0.5);
+  EXPECT_TRUE(j["safety"]["min_pedestrian_clearance_m"].is_null());  // +inf: none
+  EXPECT_EQ(j["safety"]["min_user_clearance_m"], 0.25);
+  EXPECT_EQ(j["safety"]["collisions"], 0);
+  EXPECT_EQ(j["speed"]["max_mps"], 0.8);
+  EXPECT_EQ(j["speed"]["cap_mps"], 0.8);
+  EXPECT_EQ(j["fov"]["in_view_ratio"], 0.75);
+  EXPECT_EQ(j["fov"]["from_s"], 1.0);
+  EXPECT_TRUE(j["fov"]["to_s"].is_null());
+  EXPECT_EQ(j["controller"]["relaxed_steps"], 2);
+  EXPECT_EQ(j["controller"]["infeasible_steps"], 1);
+  EXPECT_EQ(j["controller"]["failed_steps"], 0);
+  EXPECT_EQ(j["controller"]["step_time_us"]["p50"], 10.0);
+  EXPECT_EQ(j["controller"]["step_time_us"]["p99"], 20.0);
+  EXPECT_EQ(j["controller"]["step_time_us"]["max"], 30.0);
+}
+
+TEST_F(IoSummary, WithoutDetectionTheSpecificationNeverStarted) {
+  input_.spec_start.reset();
+  const RunSummary s = summary();
+  EXPECT_FALSE(s.satisfied);
+  EXPECT_TRUE(std::isnan(s.robustness));
+  EXPECT_FALSE(passed(s));
+  const auto j = nlohmann::json::parse(summary_json(s));
+  EXPECT_TRUE(j["stl"]["robustness"].is_null());
+  EXPECT_TRUE(j["stl"]["evaluated_at_s"].is_null());
+  EXPECT_EQ(j["stl"]["satisfied"], false);
+  EXPECT_NE(summary_text(s).find("specification: never started"), std::string::npos);
+
+  input_.spec_start = 3.5;  // after the last sample
+  EXPECT_FALSE(summary().satisfied);
+}
+
+TEST_F(IoSummary, WithoutASpecificationTheRunIsSatisfied) {
+  input_.specification = nullptr;
+  input_.tasks.clear();
+  const RunSummary s = summary();
+  EXPECT_TRUE(s.satisfied);
+  EXPECT_TRUE(passed(s));
+  const auto j = nlohmann::json::parse(summary_json(s));
+  EXPECT_TRUE(j["stl"]["specification"].is_null());
+  EXPECT_TRUE(j["stl"]["robustness"].is_null());  // +inf
+  EXPECT_TRUE(j["stl"]["conjuncts"].empty());
+}
+
+TEST_F(IoSummary, UnknownColumnsAndTasksAreErrors) {
+  const stl::Specification bad = stl::parse_specification("always robto.x > 0");
+  input_.specification = &bad;
+  try {
+    (void)summary();
+    FAIL() << "expected cbfstl::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown signal 'robto.x'"), std::string::npos)
+        << e.what();
+  }
+  input_.specification = &spec_;
+  input_.tasks[1].name = "nope";
+  try {
+    (void)summary();
+    FAIL() << "expected cbfstl::Error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "summary task 'nope': not one of the mission's task names");
+  }
+}
+
+TEST_F(IoSummary, PassedNeedsSatisfactionNoCollisionSpeedWithinTheCapAndNoFailedStep) {
+  const RunSummary good = summary();
+  EXPECT_TRUE(passed(good));
+
+  RunSummary s = good;
+  s.satisfied = false;
+  EXPECT_FALSE(passed(s));
+
+  s = good;
+  s.metrics.collision_steps = 1;
+  EXPECT_FALSE(passed(s));
+
+  s = good;
+  s.metrics.failed_steps = 1;
+  EXPECT_FALSE(passed(s));
+
+  s = good;
+  s.metrics.max_planar_speed = 0.8 * (1.0 + 0.5e-9);  // rounding on the cap
+  EXPECT_TRUE(passed(s));
+  s.metrics.max_planar_speed = 0.8 * (1.0 + 2e-9);
+  EXPECT_FALSE(passed(s));
+  s.metrics.max_planar_speed = std::nan("");
+  EXPECT_FALSE(passed(s));
+
+  s = good;
+  s.speed_cap_mps = kInf;  // no cap
+  s.metrics.max_planar_speed = 100.0;
+  EXPECT_TRUE(passed(s));
+}
+
+TEST_F(IoSummary, TheTerminalTextGivesTheVerdictAndTheNumbers) {
+  EXPECT_EQ(summary_text(summary()),
+            "scenario corridor (seed 7): PASSED\n"
+            "  specification: robustness 0.2 (satisfied) at t = 1 s\n"
+            "    conjunct 1: 0.5 (satisfied): eventually[0,2] robot.x > 2.5\n"
+            "    conjunct 2: 0.2 (satisfied): always robot.speed <= 1\n"
+            "  task reach: robustness 0.5 (satisfied), done at t = 3 s\n"
+            "  task slow: robustness 0.2 (satisfied)\n"
+            "  task late: robustness -0.5 (violated)\n"
+            "  safety: min clearance 0.25 m, 0 collision steps\n"
+            "  speed: max 0.8 m/s, cap 0.8 m/s\n"
+            "  view: user in view 75% of the guiding phase [1, inf] s\n"
+            "  controller: 4 steps, 2 relaxed, 1 infeasible, 0 failed; step time p50 10 us, "
+            "p99 20 us, max 30 us\n");
+
+  RunSummary s = summary();
+  s.satisfied = false;
+  s.metrics.collision_steps = 2;
+  s.metrics.failed_steps = 3;
+  s.metrics.max_planar_speed = 0.9;
+  EXPECT_EQ(summary_text(s).substr(0, summary_text(s).find('\n')),
+            "scenario corridor (seed 7): FAILED (specification not satisfied, 2 collision "
+            "steps, speed over the cap, 3 failed steps)");
+}
+
+TEST_F(IoSummary, WriteSummaryJsonWritesTheSameText) {
+  const RunSummary s = summary();
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("cbfstl_io_summary_" + std::to_string(::getpid()) + ".json");
+  write_summary_json(path, s);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::filesystem::remove(path);
+  EXPECT_EQ(text.str(), summary_json(s));
+  EXPECT_EQ(text.str().back(), '\n');
+}
+
+}  // namespace
+}  // namespace cbfstl::io

@@ -1,0 +1,131 @@
+// The per-step parts of the simulator must not allocate: every global operator new is counted
+// while they run. Runner::run allocates its trace once, up front, and nothing else.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+#include <vector>
+
+#include "cbfstl/model/omni3.hpp"
+#include "cbfstl/sim/detection.hpp"
+#include "cbfstl/sim/follower.hpp"
+#include "cbfstl/sim/pedestrians.hpp"
+#include "cbfstl/sim/runner.hpp"
+#include "support/sim_scenarios.hpp"
+
+namespace {
+
+std::atomic<bool> g_counting{false};
+std::atomic<int> g_count{0};
+
+void* allocate(std::size_t size) {
+  if (g_counting.load()) ++g_count;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+
+void* allocate_aligned(std::size_t size, std::align_val_t alignment) {
+  if (g_counting.load()) ++g_count;
+  const auto a = static_cast<std::size_t>(alignment);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+
+// Counts the allocations made while it lives.
+class Counting {
+ public:
+  Counting() {
+    g_count = 0;
+    g_counting = true;
+  }
+  ~Counting() { g_counting = false; }
+  Counting(const Counting&) = delete;
+  Counting& operator=(const Counting&) = delete;
+  [[nodiscard]] int count() const { return g_count.load(); }
+};
+
+}  // namespace
+
+void* operator new(std::size_t size) { return allocate(size); }
+void* operator new[](std::size_t size) { return allocate(size); }
+void* operator new(std::size_t size, std::align_val_t a) { return allocate_aligned(size, a); }
+void* operator new[](std::size_t size, std::align_val_t a) { return allocate_aligned(size, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace cbfstl::sim {
+namespace {
+
+TEST(SimNoAllocation, CounterSeesAllocations) {
+  Counting counting;
+  auto* p = new std::vector<double>(5);
+  const int seen = counting.count();
+  delete p;
+  EXPECT_GE(seen, 2);  // the vector object and its storage
+}
+
+TEST(SimNoAllocation, CrowdFillFollowerDetectorIntegrator) {
+  std::vector<ScriptedPedestrian> scripted;
+  for (int i = 0; i < 20; ++i) {
+    scripted.push_back(ScriptedPedestrian::constant_velocity({1.0 * i, -3.0}, {0.0, 0.5}));
+  }
+  std::vector<TrackPedestrian> tracks;
+  for (int i = 0; i < 20; ++i) {
+    std::vector<TrackSample> samples;
+    for (int k = 0; k < 50; ++k) samples.push_back({0.4 * (k + i), {0.1 * k, 1.0 * i}});
+    tracks.emplace_back(std::move(samples));
+  }
+  Crowd crowd(std::move(scripted), std::move(tracks));
+  std::vector<cbf::Person> people;
+  people.reserve(static_cast<std::size_t>(crowd.size()));
+  std::array<cbf::Person, 40> buffer;
+  Follower user;
+  Detector detector;
+  std::mt19937 rng(3);
+  const model::Omni3 omni;
+  model::Input u(3);
+  u << 3.0, -2.0, 1.0;
+  model::State x = model::State::Zero();
+  int present = 0;
+
+  Counting counting;
+  for (int k = 0; k < 1000; ++k) {
+    const double t = 0.02 * k;
+    present += static_cast<int>(crowd.at(t).size());
+    present += crowd.fill(t, buffer);
+    crowd.fill(t, people);
+    present += static_cast<int>(people.size());
+    user.step(x, 0.02, rng);
+    (void)detector.update(t, x, user.state().position);
+    x = omni.integrate(x, u, 0.02);
+  }
+  EXPECT_EQ(counting.count(), 0);
+  EXPECT_GT(present, 0);
+}
+
+TEST(SimNoAllocation, RunnerAllocatesOnlyItsTrace) {
+  test::ReachScenario s;
+  s.runner.duration = 6.0;
+  Runner runner(*s.controller, s.crowd, s.follower, s.detection, s.runner, s.mission.get());
+  Trace trace;
+  {
+    Counting counting;
+    trace = runner.run(s.initial);
+    EXPECT_EQ(counting.count(), 1);
+  }
+  EXPECT_EQ(trace.size(), 301u);
+  EXPECT_TRUE(trace.back().detected);  // the run did the full work, mission included
+}
+
+}  // namespace
+}  // namespace cbfstl::sim

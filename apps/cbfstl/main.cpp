@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "monitor_command.hpp"
+#include "run_command.hpp"
 #include "validate_command.hpp"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   cbfstl::app::add_monitor_command(app, exit_code);
   cbfstl::app::add_validate_command(app, exit_code);
+  cbfstl::app::add_run_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

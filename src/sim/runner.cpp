@@ -136,6 +136,7 @@ void Runner::step(int k, TraceRecord& record) noexcept {
   record.people_dropped = result_.people_dropped;
   record.num_tasks = 0;
   if (mission_ != nullptr) mission_->on_step(t, robot_, perceived, record);
+  if (observer_ != nullptr) observer_->after_step(controller_, record);
 
   // Zero-order hold: the command is held over [t, t + T); the user reacts to the robot pose
   // at the start of the step.

@@ -1,13 +1,16 @@
 #include "cbfstl/sim/spec_mission.hpp"
 
 #include <algorithm>
+#include <string>
 
 namespace cbfstl::sim {
 
 SpecMission::SpecMission(const stl::Specification& spec, const stl::BarrierSettings& settings)
     : barrier_(spec, settings), provider_(barrier_) {
   provider_.stop();
-  for (int i = 0; i < barrier_.num_tasks(); ++i) names_.push_back(barrier_.task(i).text);
+  // Short names (task1, task2, ...) so they can head trace columns (task.task1.gamma); the
+  // source text of each task stays available as barrier().task(i).text.
+  for (int i = 0; i < barrier_.num_tasks(); ++i) names_.push_back("task" + std::to_string(i + 1));
 }
 
 void SpecMission::reset() { provider_.stop(); }

@@ -39,7 +39,9 @@ TEST(StlClosedLoopMission, SequenceAfterDetectionIsSatisfied) {
   const Trace trace = runner.run(initial);
 
   ASSERT_EQ(mission.task_names().size(), 2u);
-  EXPECT_EQ(mission.task_names()[1], "eventually[15,30] (dist(robot, B) < 0.3)");
+  EXPECT_EQ(mission.task_names()[1], "task2");
+  EXPECT_EQ(mission.specification_barrier().task(1).text,
+            "eventually[15,30] (dist(robot, B) < 0.3)");
   std::vector<double> times;
   std::vector<std::vector<double>> columns(3);
   int relaxed = 0;

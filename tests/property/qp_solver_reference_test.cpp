@@ -8,6 +8,7 @@
 #include "support/qp_kkt.hpp"
 #include "support/qp_random.hpp"
 #include "support/qp_reference.hpp"
+#include "support/test_scale.hpp"
 
 namespace cbfstl::qp {
 namespace {
@@ -111,7 +112,8 @@ TEST(QpSolverReference, RandomSmallProblems) {
   Solver solver(testing::random_capacity(options));
   Result result(testing::random_capacity(options));
   Tally tally;
-  constexpr int kProblems = 100000;
+  // 100,000 in the release pass; a seeded prefix under the sanitizers (support/test_scale.hpp).
+  const int kProblems = cbfstl::test::scaled_count(100000);
   for (int i = 0; i < kProblems && tally.failures < 20; ++i) {
     const Problem problem = testing::random_problem(rng, options);
     check_one(problem, solver, result, i, tally, i % 20 == 0);

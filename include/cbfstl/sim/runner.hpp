@@ -50,6 +50,15 @@ struct RunnerInitial {
   FollowerState user;
 };
 
+/// Sees every step right after the controller ran (e.g. to write the step's QP to a log).
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  /// Must not throw: it runs inside the noexcept step loop.
+  virtual void after_step(const control::Controller& controller,
+                          const TraceRecord& record) noexcept = 0;
+};
+
 class Runner {
  public:
   /// Validates the settings (throws cbfstl::Error). Not owned, must outlive the runner:
@@ -62,6 +71,9 @@ class Runner {
   /// the mission, the detector and the random generator first, so runs are repeatable.
   [[nodiscard]] Trace run(const RunnerInitial& initial);
 
+  /// Observer told after each step (not owned; null = none).
+  void set_observer(StepObserver* observer) noexcept { observer_ = observer; }
+
   /// Number of steps run() records.
   [[nodiscard]] int num_steps() const noexcept;
   [[nodiscard]] const RunnerSettings& settings() const noexcept { return settings_; }
@@ -72,6 +84,7 @@ class Runner {
   control::Controller& controller_;
   const Crowd& crowd_;
   Mission* mission_;
+  StepObserver* observer_ = nullptr;
   RunnerSettings settings_;
   Follower follower_;
   Detector detector_;

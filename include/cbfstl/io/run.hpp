@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// One whole run of a scenario: build the robot, controller, crowd and mission from a loaded
+/// scenario, simulate, monitor the executed trace against the specification, and write
+/// trace.csv, events.json and summary.json (each atomically) into the output directory.
+/// `cbfstl run` is a thin shell over run_scenario().
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cbfstl/io/scenario.hpp"
+#include "cbfstl/io/summary.hpp"
+#include "cbfstl/sim/trace.hpp"
+
+namespace cbfstl::io {
+
+struct RunOptions {
+  /// Where the outputs go; created if missing.
+  std::filesystem::path out_dir = "cbfstl-out";
+  std::optional<std::uint32_t> seed;  ///< overrides sim.seed
+  std::optional<double> duration;     ///< overrides sim.duration [s]
+  /// Also write every step's QP (H, f, rows, cones, answer) as JSON lines (empty = no).
+  std::filesystem::path dump_qp;
+  /// Write the wall-clock step_time_us column (the only non-deterministic column).
+  bool step_time_column = true;
+};
+
+struct RunOutcome {
+  RunSummary summary;
+  std::vector<std::string> preflight;  ///< the pre-flight report's lines (errors first)
+  bool preflight_ok = true;
+  std::vector<std::filesystem::path> written;  ///< the files written, in order
+  long qp_lines = 0;                           ///< QPs written to dump_qp
+  [[nodiscard]] bool passed() const noexcept { return io::passed(summary); }
+};
+
+/// Runs `scenario` with `options`. Throws cbfstl::Error for anything that stops the run
+/// (unsupported setting, unwritable output); the outputs are then left as they were.
+[[nodiscard]] RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace cbfstl::io

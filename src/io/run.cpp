@@ -1,0 +1,148 @@
+#include "cbfstl/io/run.hpp"
+
+#include <fstream>
+#include <memory>
+
+#include "cbfstl/control/controller.hpp"
+#include "cbfstl/error.hpp"
+#include "cbfstl/io/events.hpp"
+#include "cbfstl/io/qp_log.hpp"
+#include "cbfstl/io/trace_csv_writer.hpp"
+#include "cbfstl/sim/metrics.hpp"
+#include "cbfstl/sim/runner.hpp"
+#include "cbfstl/sim/spec_mission.hpp"
+#include "cbfstl/stl/formula.hpp"
+#include "cbfstl/stl/preflight.hpp"
+
+namespace cbfstl::io {
+namespace {
+
+/// Writes each step's QP as one JSON line. I/O errors cannot be thrown from inside the
+/// (noexcept) step loop, so the first one is kept and reported after the run.
+class QpDump final : public sim::StepObserver {
+ public:
+  explicit QpDump(const std::filesystem::path& path) : path_(path), out_(path), log_(out_) {
+    if (!out_) throw Error(path.string() + ": cannot open for writing the QP log");
+  }
+  void after_step(const control::Controller& controller,
+                  const sim::TraceRecord& /*record*/) noexcept override {
+    if (failed_) return;
+    try {
+      log_.write(controller.last_problem(), controller.last_qp_result());
+      failed_ = !out_;
+    } catch (...) {
+      failed_ = true;
+    }
+  }
+  long finish() {
+    out_.close();
+    if (failed_ || !out_) throw Error(path_.string() + ": writing the QP log failed");
+    return log_.lines_written();
+  }
+
+ private:
+  std::filesystem::path path_;
+  std::ofstream out_;
+  QpLogWriter log_;
+  bool failed_ = false;
+};
+
+/// One summary task per compiled task, with the top-level conjunct it came from.
+std::vector<SummaryTask> summary_tasks(const stl::Specification& spec, sim::SpecMission& mission) {
+  std::vector<SummaryTask> tasks;
+  const stl::SpecificationBarrier& barrier = mission.specification_barrier();
+  const auto names = mission.task_names();
+  const std::vector<const stl::Formula*> conjuncts = stl::top_level_conjuncts(spec.formula);
+  for (int i = 0; i < barrier.num_tasks(); ++i) {
+    const stl::TaskInfo& info = barrier.task(i);
+    for (const stl::Formula* conjunct : conjuncts) {
+      if (conjunct->where.offset == info.where.offset) {
+        tasks.push_back({names[static_cast<std::size_t>(i)], info.text, *conjunct});
+        break;
+      }
+    }
+  }
+  return tasks;
+}
+
+}  // namespace
+
+RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
+  if (scenario.obstacle_mode == ObstacleMode::kFolded) {
+    throw Error(scenario.source.string() +
+                ": controller.obstacle_mode = folded: not supported yet (use separate)");
+  }
+  sim::RunnerSettings runner_settings = scenario.runner;
+  if (options.seed) runner_settings.seed = *options.seed;
+  if (options.duration) runner_settings.duration = *options.duration;
+
+  const std::unique_ptr<model::RobotModel> robot = scenario.robot.make_model();
+  control::ControllerSettings controller_settings = scenario.controller;
+  // In simulation the hold period is known: give the hard rows the matching sampled-data
+  // margin unless the scenario chose one (see ControllerSettings::sampling_period).
+  if (controller_settings.sampling_period == 0.0) {
+    controller_settings.sampling_period = runner_settings.period;
+  }
+  control::Controller controller(*robot, scenario.world.obstacles(), controller_settings);
+
+  RunOutcome outcome;
+  std::unique_ptr<sim::SpecMission> mission;
+  std::vector<SummaryTask> tasks;
+  const bool has_spec = scenario.specification.origin != SpecificationOrigin::kNone;
+  if (has_spec) {
+    mission = std::make_unique<sim::SpecMission>(scenario.specification.parsed, scenario.barrier);
+    const stl::PreflightReport report =
+        stl::preflight(mission->specification_barrier(), scenario.initial().robot.head<2>());
+    outcome.preflight_ok = report.ok();
+    outcome.preflight = report.errors;
+    outcome.preflight.insert(outcome.preflight.end(), report.warnings.begin(),
+                             report.warnings.end());
+    tasks = summary_tasks(scenario.specification.parsed, *mission);
+  }
+
+  sim::Runner runner(controller, scenario.crowd, scenario.user.follower, scenario.user.detection,
+                     runner_settings, mission.get());
+  std::unique_ptr<QpDump> dump;
+  if (!options.dump_qp.empty()) {
+    dump = std::make_unique<QpDump>(options.dump_qp);
+    runner.set_observer(dump.get());
+  }
+  const sim::Trace trace = runner.run(scenario.initial());
+  if (dump) outcome.qp_lines = dump->finish();
+
+  const std::span<const std::string> names =
+      mission ? mission->task_names() : std::span<const std::string>{};
+  sim::MetricsSettings metrics_settings;
+  metrics_settings.robot_radius = controller_settings.obstacles.robot_radius;
+  metrics_settings.user_radius = controller_settings.people.user_radius;
+  // The guiding phase: from the user's detection (the specification's clock start) to the end.
+  const std::optional<double> detected = detection_time(trace);
+  if (detected) metrics_settings.view_from = *detected;
+  const sim::Metrics metrics =
+      sim::compute_metrics(trace, scenario.world, &scenario.crowd, metrics_settings);
+
+  SummaryInput input;
+  input.scenario = scenario.name;
+  input.seed = runner_settings.seed;
+  input.speed_cap_mps = controller_settings.max_speed;
+  input.guiding_from_s = metrics_settings.view_from;
+  input.guiding_to_s = metrics_settings.view_to;
+  input.specification = has_spec ? &scenario.specification.parsed : nullptr;
+  input.tasks = std::move(tasks);
+  input.spec_start = detected;
+  input.columns.step_time = options.step_time_column;
+  outcome.summary = summarize_run(input, trace, names, metrics);
+
+  std::filesystem::create_directories(options.out_dir);
+  const std::filesystem::path trace_path = options.out_dir / "trace.csv";
+  const std::filesystem::path events_path = options.out_dir / "events.json";
+  const std::filesystem::path summary_path = options.out_dir / "summary.json";
+  write_trace_csv_file(trace_path, trace, names, input.columns);
+  write_events_json(
+      events_path, extract_events(trace, names, scenario.world, &scenario.crowd, metrics_settings));
+  write_summary_json(summary_path, outcome.summary);
+  outcome.written = {trace_path, events_path, summary_path};
+  return outcome;
+}
+
+}  // namespace cbfstl::io

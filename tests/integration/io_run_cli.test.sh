@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# `cbfstl run`: the embedded reference scenario end to end, its outputs, determinism, the QP
+# dump, and the error path. Arguments: BUILD_DIR SOURCE_DIR.
+set -euo pipefail
+cbfstl="$1/apps/cbfstl/cbfstl"
+source_dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# The reference scenario passes (exit 0) and writes its three files.
+"$cbfstl" run --out "$work/a" --no-step-time --dump-qp "$work/qp.jsonl" >"$work/a.txt" ||
+  fail "reference run exited $?"
+grep -q "scenario reference (seed 1): PASSED" "$work/a.txt" || fail "no PASSED line"
+for f in trace.csv events.json summary.json; do [ -s "$work/a/$f" ] || fail "missing $f"; done
+ls "$work/a" | grep -q tmp && fail "temporary file left behind"
+
+# summary.json carries the fields the issue names, with the verdict the run printed.
+python3 - "$work/a/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["stl"]["satisfied"] is True and s["stl"]["robustness"] > 0, s["stl"]
+assert s["safety"]["collisions"] == 0 and s["safety"]["min_clearance_m"] > 0
+assert s["speed"]["max_mps"] <= s["speed"]["cap_mps"] * (1 + 1e-9)
+assert 0.0 <= s["fov"]["in_view_ratio"] <= 1.0
+assert s["controller"]["infeasible_steps"] == 0
+for k in ("p50", "p99", "max"):
+    assert k in s["controller"]["step_time_us"]
+assert s["scenario"] == "reference" and s["seed"] == 1 and s["cbfstl_version"]
+assert len(s["stl"]["tasks"]) >= 4
+PY
+
+# One QP per step in the dump, each a JSON object with the answer.
+steps=$(($(wc -l <"$work/a/trace.csv") - 1))
+[ "$(wc -l <"$work/qp.jsonl")" -eq "$steps" ] || fail "QP dump has not one line per step"
+head -1 "$work/qp.jsonl" | python3 -c "import json,sys; d=json.loads(sys.stdin.read()); assert 'H' in d and 'u' in d"
+
+# The same seed gives a byte-identical trace; another seed does not.
+"$cbfstl" run --out "$work/b" --no-step-time >/dev/null || fail "second run failed"
+cmp -s "$work/a/trace.csv" "$work/b/trace.csv" || fail "same seed, different trace"
+"$cbfstl" run --out "$work/c" --no-step-time --seed 7 >/dev/null || true
+cmp -s "$work/a/trace.csv" "$work/c/trace.csv" && fail "different seeds, same trace"
+
+# The written trace is valid monitor input.
+"$cbfstl" monitor --spec "robot.speed <= 1.000001" --trace "$work/a/trace.csv" >/dev/null ||
+  fail "monitor rejects the run's trace"
+
+# Every scenario file in the repository runs without error (exit 0 or 1, never 2).
+for scenario in "$source_dir"/scenarios/*.yaml; do
+  set +e
+  "$cbfstl" run "$scenario" --out "$work/s" --duration 5 >/dev/null 2>"$work/err.txt"
+  code=$?
+  set -e
+  [ $code -le 1 ] || fail "$scenario: exit $code: $(cat "$work/err.txt")"
+done
+
+# A bad scenario: exit 2, the error names the field, and no output is written.
+printf 'name: bad\ncontroller:\n  max_speed: -1\n' >"$work/bad.yaml"
+set +e
+"$cbfstl" run "$work/bad.yaml" --out "$work/bad" 2>"$work/bad.txt"
+code=$?
+set -e
+[ $code -eq 2 ] || fail "bad scenario exit $code"
+grep -q "controller.max_speed = -1" "$work/bad.txt" || fail "error does not name the field: $(cat "$work/bad.txt")"
+[ ! -e "$work/bad/summary.json" ] || fail "outputs written for a failed load"
+echo "io_run_cli: ok"

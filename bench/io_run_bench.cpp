@@ -11,8 +11,7 @@ namespace {
 
 void BM_RunReferenceScenario(benchmark::State& state) {
   const std::filesystem::path source = std::filesystem::path(CBFSTL_SOURCE_DIR) / "scenarios";
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / "cbfstl-bench-run";
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "cbfstl-bench-run";
   cbfstl::io::RunOptions options;
   options.out_dir = out;
   int steps = 0;

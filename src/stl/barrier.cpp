@@ -102,9 +102,25 @@ struct SpecificationBarrier::Impl {
     return n;
   }
 
-  double smooth(int i, Gradient& g) noexcept {
+  // rho~ of task i; writes its gradient to g[0 .. kNumVariables).
+  double smooth(int i, double* g) noexcept {
+    const internal::CompiledTask& t = task(i);
+    if (t.literal_end - t.literal_begin == 1) {
+      // A single literal is its own smooth min. Reading the tape directly (rather than through
+      // literal_gradient) avoids a wide reload of just-stored scalars, which the CPU cannot
+      // forward from its store buffer and which stalled every evaluate().
+      program.tape.evaluate(vars.data(), t.node_begin, t.node_end);
+      const internal::Literal& l = program.literals[t.literal_begin];
+      const Gradient& lg = program.tape.gradient(l.node);
+      for (int v = 0; v < kNumVariables; ++v) g[v] = l.sign * lg[v];
+      return l.sign * program.tape.value(l.node);
+    }
     const int n = literals(i);
-    return smooth_min(literal_value.data(), literal_gradient.data(), n, settings.eta, g);
+    Gradient out{};
+    const double rho =
+        smooth_min(literal_value.data(), literal_gradient.data(), n, settings.eta, out);
+    for (int v = 0; v < kNumVariables; ++v) g[v] = out[v];
+    return rho;
   }
 
   double hard(int i, Gradient& g) noexcept {
@@ -138,7 +154,7 @@ struct SpecificationBarrier::Impl {
     st.phase = TaskPhase::kActive;
     st.activation_time = t;
     Gradient g{};
-    const double rho = smooth(i, g);
+    const double rho = smooth(i, g.data());
     const double r = settings.margin;
     const double gamma0 = rho - settings.delta;
     if (!(gamma0 < r)) {
@@ -240,13 +256,11 @@ struct SpecificationBarrier::Impl {
     int n = 0;
     for (int i = 0; i < static_cast<int>(status.size()); ++i) {
       if (status[i].phase != TaskPhase::kActive) continue;
-      Gradient g{};
-      const double rho = smooth(i, g);
+      TaskGradient& tg = task_gradient[n];
+      const double rho = smooth(i, tg.data());
       double slope = 0.0;
       const double gam = gamma(i, in.t, &slope);
       task_value[n] = rho - gam;
-      TaskGradient& tg = task_gradient[n];
-      for (int v = 0; v < kNumVariables; ++v) tg[v] = g[v];
       tg[kTimeSlot] = -slope;
       ++n;
     }
@@ -256,7 +270,10 @@ struct SpecificationBarrier::Impl {
     out.d_dx << g[internal::kRobotX], g[internal::kRobotY], g[internal::kRobotTheta];
     out.d_duser << g[internal::kUserX], g[internal::kUserY];
     out.d_dt_explicit = g[kTimeSlot];
-    out.d_dt = out.d_dt_explicit + out.d_duser.dot(in.user_velocity.transpose());
+    // From the scalars rather than out.d_duser: a vector reload of the two just-stored entries
+    // cannot be forwarded from the store buffer. Same products and sum as the dot product.
+    out.d_dt = out.d_dt_explicit + (g[internal::kUserX] * in.user_velocity.x() +
+                                    g[internal::kUserY] * in.user_velocity.y());
     return true;
   }
 };
@@ -328,7 +345,7 @@ double SpecificationBarrier::robustness(int i, const BarrierInput& input,
 double SpecificationBarrier::smooth_robustness(int i, const BarrierInput& input) noexcept {
   impl_->load(input);
   Gradient g{};
-  return impl_->smooth(i, g);
+  return impl_->smooth(i, g.data());
 }
 
 bool SpecificationBarrier::uses_user() const noexcept { return impl_->uses_user; }

@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cbfstl/error.hpp"
+#include "cbfstl/io/scenario.hpp"
 #include "cbfstl/stl/monitor.hpp"
 #include "cbfstl/stl/parser.hpp"
 #include "cbfstl/stl/trace_csv.hpp"
@@ -19,31 +21,59 @@ namespace {
 
 struct MonitorOptions {
   std::string spec;
+  std::string scenario;
   std::string trace;
   std::string signal;
+  std::optional<double> at;
 };
 
 // --spec is a file when one exists at that path; otherwise the text itself, unless it looks
 // like a path (then a missing file is the likelier mistake).
-stl::Specification load_specification(const std::string& argument) {
+stl::Specification load_specification(const std::string& argument,
+                                      const stl::Vocabulary& vocabulary) {
   std::error_code ec;
   if (std::filesystem::is_regular_file(argument, ec)) {
     std::ifstream in(argument, std::ios::binary);
     if (!in) throw Error(argument + ": cannot open specification file");
     std::ostringstream text;
     text << in.rdbuf();
-    return stl::parse_specification(text.str(), stl::Vocabulary(), argument);
+    return stl::parse_specification(text.str(), vocabulary, argument);
   }
   const bool looks_like_path = argument.find('/') != std::string::npos ||
                                (argument.size() > 4 && argument.ends_with(".stl"));
   if (looks_like_path) throw Error(argument + ": no such specification file");
-  return stl::parse_specification(argument);
+  return stl::parse_specification(argument, vocabulary);
+}
+
+// The specification and the names it may use: from --spec, with the places and regions of
+// --scenario when given; from the scenario alone when --spec is left out.
+stl::Specification specification_for(const MonitorOptions& options) {
+  if (options.scenario.empty()) {
+    if (options.spec.empty()) throw Error("give --spec, or --scenario with a specification");
+    return load_specification(options.spec, stl::Vocabulary());
+  }
+  io::Scenario scenario = io::load_scenario(options.scenario);
+  if (!options.spec.empty()) return load_specification(options.spec, scenario.vocabulary);
+  if (scenario.specification.origin == io::SpecificationOrigin::kNone) {
+    throw Error(options.scenario + ": the scenario has no specification; give --spec");
+  }
+  return std::move(scenario.specification.parsed);
+}
+
+// Index of the first sample at or after `at` (the first sample without it).
+std::size_t start_index(const stl::Trace& trace, const std::optional<double>& at) {
+  if (!at) return 0;
+  const auto times = trace.times();
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (times[i] >= *at - 1e-9) return i;
+  }
+  throw Error(fmt::format("--at {}: after the trace's last sample at {}", *at, times.back()));
 }
 
 const char* verdict(double rho) { return rho > 0 ? "satisfied" : "violated"; }
 
 int run_monitor(const MonitorOptions& options) {
-  const stl::Specification spec = load_specification(options.spec);
+  const stl::Specification spec = specification_for(options);
   const stl::Trace trace = stl::read_trace_csv(options.trace);
   if (trace.empty()) throw Error(options.trace + ": the trace has no samples");
   stl::OfflineMonitor monitor(spec.formula, trace.names(), &spec);
@@ -52,11 +82,13 @@ int run_monitor(const MonitorOptions& options) {
     return std::vector<double>(signal.begin(), signal.end());
   }();
 
-  fmt::print("robustness at t = {}: {} ({})\n", trace.times()[0], rho[0], verdict(rho[0]));
+  const std::size_t first = start_index(trace, options.at);
+  fmt::print("robustness at t = {}: {} ({})\n", trace.times()[first], rho[first],
+             verdict(rho[first]));
   const auto conjuncts = stl::top_level_conjuncts(spec.formula);
   if (conjuncts.size() > 1) {
     for (std::size_t k = 0; k < conjuncts.size(); ++k) {
-      const double r = stl::OfflineMonitor(*conjuncts[k], trace.names()).evaluate(trace)[0];
+      const double r = stl::OfflineMonitor(*conjuncts[k], trace.names()).evaluate(trace)[first];
       fmt::print("  conjunct {}: {} ({}): {}\n", k + 1, r, verdict(r),
                  spec.text_of(conjuncts[k]->where));
     }
@@ -73,7 +105,7 @@ int run_monitor(const MonitorOptions& options) {
       throw Error(options.signal + ": cannot write the robustness signal");
     }
   }
-  return rho[0] > 0 ? 0 : 1;
+  return rho[first] > 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -83,11 +115,20 @@ void add_monitor_command(CLI::App& app, int& exit_code) {
   CLI::App* command =
       app.add_subcommand("monitor",
                          "Robustness of an STL specification over a trace. Exit code 0 = satisfied "
-                         "(robustness at the first sample > 0), 1 = violated, 2 = error.");
+                         "(robustness at the first sample, or at --at, > 0), 1 = violated, "
+                         "2 = error.");
+  command->add_option("--spec", options->spec,
+                      "Specification: a file, or the text itself (docs/specification.md); "
+                      "default: the --scenario's specification");
   command
-      ->add_option("--spec", options->spec,
-                   "Specification: a file, or the text itself (docs/specification.md)")
-      ->required();
+      ->add_option("--scenario", options->scenario,
+                   "Scenario file whose places and regions the specification may name (and "
+                   "whose specification is used when --spec is left out)")
+      ->check(CLI::ExistingFile);
+  command->add_option(
+      "--at", options->at,
+      "Report the robustness at the first sample at or after this time [s] "
+      "(default: the first sample); for a run's trace: stl.evaluated_at_s of its summary.json");
   command
       ->add_option("--trace", options->trace,
                    "Trace CSV: a 'time' column [s] and one column per signal")

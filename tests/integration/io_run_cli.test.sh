@@ -45,6 +45,19 @@ cmp -s "$work/a/trace.csv" "$work/c/trace.csv" && fail "different seeds, same tr
 "$cbfstl" monitor --spec "robot.speed <= 1.000001" --trace "$work/a/trace.csv" >/dev/null ||
   fail "monitor rejects the run's trace"
 
+# The monitor, given the scenario's places, checks the run's own specification on the run's
+# trace at the specification's start and agrees with summary.json.
+at=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['stl']['evaluated_at_s'])" "$work/a/summary.json")
+"$cbfstl" monitor --scenario "$source_dir/scenarios/reference.yaml" --trace "$work/a/trace.csv" \
+  --at "$at" >"$work/monitor.txt" || fail "monitor of the reference spec exited $?"
+python3 - "$work/monitor.txt" "$work/a/summary.json" <<'PY' || fail "monitor and summary disagree"
+import json, re, sys
+text = open(sys.argv[1]).read()
+rho = float(re.search(r"robustness at t = [^:]+: (\S+)", text).group(1))
+expected = json.load(open(sys.argv[2]))["stl"]["robustness"]
+assert abs(rho - expected) <= 1e-12 * max(1.0, abs(expected)), (rho, expected)
+PY
+
 # Every scenario file in the repository runs without error (exit 0 or 1, never 2).
 for scenario in "$source_dir"/scenarios/*.yaml; do
   set +e

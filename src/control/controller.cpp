@@ -1,6 +1,7 @@
 #include "cbfstl/control/controller.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -135,21 +136,45 @@ bool Controller::add_term_rows(const cbf::BarrierTerm& term, TermKind kind,
   const int written = term.write(input, std::span<cbf::BarrierSample>(samples_));
   TermReport& report = result.terms[static_cast<int>(kind)];
   report.rows = written;
-  for (int k = 0; k < written; ++k) {
+  // Raw loops over the row-major A, with g and f in locals (A's writes cannot alias them):
+  // for rows of 4-5 entries Eigen's dynamic-size block assignments (a memset call, a
+  // product set-up) cost more than the arithmetic. Columns: m inputs, then the two slacks.
+  const int m = num_inputs_;
+  std::array<std::array<double, model::kStateSize>, model::kMaxInputs> g{};  // g^T
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < model::kStateSize; ++j) {
+      g[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = g_(j, i);
+    }
+  }
+  const double f0 = drift_(0);
+  const double f1 = drift_(1);
+  const double f2 = drift_(2);
+  const int first = problem_.num_rows();
+  const Eigen::Index stride = problem_.A.cols();
+  double* a = problem_.A.data() + static_cast<Eigen::Index>(first) * stride;
+  for (int k = 0; k < written; ++k, a += stride) {
     const cbf::BarrierSample& s = samples_[static_cast<std::size_t>(k)];
-    if (!finite_sample(s)) return false;
+    if (!finite_sample(s)) {
+      problem_.set_num_rows(first + k);
+      return false;
+    }
     report.min_barrier = std::min(report.min_barrier, s.h);
     // dh/dx (f + g u) + dh/dt >= -k h   <=>   (dh/dx g) u >= -k h - dh/dx f - dh/dt
-    const int r = problem_.num_rows();
-    problem_.set_num_rows(r + 1);
-    auto row = problem_.A.row(r);
-    row.setZero();
-    row.head(num_inputs_).noalias() = s.dh_dx * g_;
-    if (slack_column >= 0) row(slack_column) = 1.0;
-    const double margin = arc_dip_rate * s.dh_dx.head<2>().norm();
-    problem_.b(r) = -gain * s.h - s.dh_dx.dot(drift_) - s.dh_dt + margin;
-    row_origin_[static_cast<std::size_t>(r)] = {kind, k};
+    const double d0 = s.dh_dx(0);
+    const double d1 = s.dh_dx(1);
+    const double d2 = s.dh_dx(2);
+    for (int i = 0; i < m; ++i) {
+      const auto& gi = g[static_cast<std::size_t>(i)];
+      a[i] = d0 * gi[0] + d1 * gi[1] + d2 * gi[2];
+    }
+    a[stl_slack_column_] = 0.0;
+    a[fov_slack_column_] = 0.0;
+    if (slack_column >= 0) a[slack_column] = 1.0;
+    const double margin = arc_dip_rate > 0.0 ? arc_dip_rate * std::sqrt(d0 * d0 + d1 * d1) : 0.0;
+    problem_.b(first + k) = -gain * s.h - (d0 * f0 + d1 * f1 + d2 * f2) - s.dh_dt + margin;
+    row_origin_[static_cast<std::size_t>(first + k)] = {kind, k};
   }
+  problem_.set_num_rows(first + written);
   if (slack_column >= 0 && written > 0) problem_.upper(slack_column) = kInfinity;
   return true;
 }
@@ -193,9 +218,10 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
   result.people_dropped = dropped;
 
   const bool rows_ok =
-      add_term_rows(obstacle_term_, TermKind::kObstacles, input, settings_.obstacle_gain, -1,
-                    result) &&
-      add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain, -1, result) &&
+      (!separate_safety_rows_ || add_term_rows(obstacle_term_, TermKind::kObstacles, input,
+                                               settings_.obstacle_gain, -1, result)) &&
+      (!separate_safety_rows_ ||
+       add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain, -1, result)) &&
       (!settings_.enable_fov || add_term_rows(fov_term_, TermKind::kFieldOfView, input,
                                               settings_.fov_gain, fov_slack_column_, result)) &&
       add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_,

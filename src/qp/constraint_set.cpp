@@ -1,7 +1,10 @@
 #include "qp/constraint_set.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
+
+#include "qp/fixed_size.hpp"
 
 namespace cbfstl::qp::internal {
 
@@ -11,8 +14,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 ConstraintSet::ConstraintSet(const Capacity& capacity)
     : inv_norm_(Eigen::VectorXd::Zero(capacity.max_rows)),
-      rhs_(Eigen::VectorXd::Zero(capacity.max_rows)),
-      product_(Eigen::VectorXd::Zero(capacity.max_rows)) {}
+      rhs_(Eigen::VectorXd::Zero(capacity.max_rows)) {}
 
 bool ConstraintSet::prepare(const Problem& problem, double tolerance) noexcept {
   problem_ = &problem;
@@ -23,12 +25,21 @@ bool ConstraintSet::prepare(const Problem& problem, double tolerance) noexcept {
   rows_enabled_ = true;
   // A NaN or infinity in a row makes its norm non-finite; in b, the sum below.
   double check = 0.0;
-  for (int i = 0; i < m_; ++i) {
-    const double norm = problem.A.row(i).norm();
-    check += norm + problem.b[i];
-    inv_norm_[i] = norm > 0.0 ? 1.0 / norm : 0.0;
-    rhs_[i] = problem.b[i] * inv_norm_[i];
-  }
+  with_size(n_, [&](auto size) {
+    constexpr int n = size();
+    const double* a = problem.A.data();
+    const Eigen::Index stride = problem.A.cols();
+    for (int i = 0; i < m_; ++i, a += stride) {
+      double norm2 = 0.0;
+      for (int v = 0; v < n; ++v) {
+        norm2 += a[v] * a[v];
+      }
+      const double norm = std::sqrt(norm2);
+      check += norm + problem.b[i];
+      inv_norm_[i] = norm > 0.0 ? 1.0 / norm : 0.0;
+      rhs_[i] = problem.b[i] * inv_norm_[i];
+    }
+  });
   finite_rows_ = std::isfinite(check);
   bool consistent = true;
   num_equalities_ = 0;
@@ -55,6 +66,15 @@ bool ConstraintSet::prepare(const Problem& problem, double tolerance) noexcept {
     }
   }
   return consistent;
+}
+
+double ConstraintSet::row_dot(int i, const Vector& u) const noexcept {
+  const double* a = problem_->A.data() + static_cast<Eigen::Index>(i) * problem_->A.cols();
+  double s = 0.0;
+  for (int v = 0; v < n_; ++v) {
+    s += a[v] * u[v];
+  }
+  return s;
 }
 
 void ConstraintSet::normal(int p, double* out) const noexcept {
@@ -84,7 +104,7 @@ double ConstraintSet::slack(int p, const Vector& u) const noexcept {
     if (!rows_enabled_ || inv_norm_[p] == 0.0) {
       return kInf;
     }
-    return problem_->A.row(p).dot(u) * inv_norm_[p] - rhs_[p] + shift_;
+    return row_dot(p, u) * inv_norm_[p] - rhs_[p] + shift_;
   }
   if (p < m_ + n_) {
     const int j = p - m_;
@@ -132,12 +152,25 @@ int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& activ
     }
   };
   if (rows_enabled_ && m_ > 0) {
-    product_.head(m_).noalias() = problem_->A.topRows(m_) * u;
-    for (int i = 0; i < m_; ++i) {
-      if (inv_norm_[i] != 0.0) {
-        consider(i, product_[i] * inv_norm_[i] - rhs_[i] + shift_);
+    // The scan dominates large problems: raw rows, the size a compile-time constant.
+    const double* a = problem_->A.data();
+    const Eigen::Index stride = problem_->A.cols();
+    with_size(n_, [&](auto size) {
+      constexpr int n = size();
+      std::array<double, n> x{};
+      for (int v = 0; v < n; ++v) {
+        x[static_cast<std::size_t>(v)] = u[v];
       }
-    }
+      for (int i = 0; i < m_; ++i, a += stride) {
+        double s = 0.0;
+        for (int v = 0; v < n; ++v) {
+          s += a[v] * x[static_cast<std::size_t>(v)];
+        }
+        if (inv_norm_[i] != 0.0) {
+          consider(i, s * inv_norm_[i] - rhs_[i] + shift_);
+        }
+      }
+    });
   }
   for (int j = 0; j < n_; ++j) {
     consider(m_ + j, u[j] - problem_->lower[j]);

@@ -58,6 +58,7 @@ class ConstraintSet {
 
  private:
   [[nodiscard]] int eq(int p) const noexcept { return p - m_ - 2 * n_; }
+  [[nodiscard]] double row_dot(int i, const Vector& u) const noexcept;  // a_i^T u, unscaled
 
   const Problem* problem_ = nullptr;
   int n_ = 0;
@@ -68,7 +69,6 @@ class ConstraintSet {
   bool finite_rows_ = true;
   Eigen::VectorXd inv_norm_;  // 1/||a_i||, 0 for a zero row
   Eigen::VectorXd rhs_;       // b_i/||a_i||
-  Eigen::VectorXd product_;   // A u, scan buffer
   int num_equalities_ = 0;
   std::array<std::array<double, kMaxVariables>, kMaxEqualities> eq_normal_{};
   std::array<double, kMaxEqualities> eq_rhs_{};

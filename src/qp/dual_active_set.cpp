@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "qp/fixed_size.hpp"
+
 namespace cbfstl::qp::internal {
 
 namespace {
@@ -18,7 +20,10 @@ bool givens(double a, double b, double& c, double& s) noexcept {
   if (b == 0.0) {
     return false;
   }
-  const double h = std::hypot(a, b);  // no under/overflow for tiny or huge entries
+  // std::hypot, not sqrt(a^2 + b^2): no under/overflow for tiny or huge entries, and the
+  // plain formula's extra rounding pushed one least-violation problem of the reference
+  // test past 1e-9 in dual residual.
+  const double h = std::hypot(a, b);
   c = a / h;
   s = b / h;
   return true;
@@ -31,8 +36,13 @@ DualActiveSet::DualActiveSet(int max_constraints)
 
 bool DualActiveSet::factor(const Matrix& H, const Vector& f, double min_pivot_ratio) noexcept {
   n_ = static_cast<int>(H.rows());
-  const int n = n_;
-  L_.setZero(n, n);
+  f_ = f;
+  return with_size(n_, [&](auto size) { return factor_n<size()>(H, min_pivot_ratio); });
+}
+
+template <int N>
+bool DualActiveSet::factor_n(const Matrix& H, double min_pivot_ratio) noexcept {
+  constexpr int n = N;
   double max_diag = 0.0;
   for (int i = 0; i < n; ++i) {
     max_diag = std::max(max_diag, H(i, i));
@@ -56,7 +66,7 @@ bool DualActiveSet::factor(const Matrix& H, const Vector& f, double min_pivot_ra
     }
   }
   // J = L^{-T}: column j of J is row j of L^{-1}; solve L X = I column by column.
-  J_.setZero(n, n);
+  J_.setZero();
   for (int c = 0; c < n; ++c) {
     for (int i = c; i < n; ++i) {
       double s = i == c ? 1.0 : 0.0;
@@ -67,8 +77,12 @@ bool DualActiveSet::factor(const Matrix& H, const Vector& f, double min_pivot_ra
     }
   }
   J0_ = J_;
-  f_ = f;
   return true;
+}
+
+void DualActiveSet::load_factor(const Square& inverse_factor, int n) noexcept {
+  n_ = n;
+  J0_ = inverse_factor;
 }
 
 double DualActiveSet::reduced_product(const Vector& g, const Vector& h) const noexcept {
@@ -87,17 +101,21 @@ double DualActiveSet::reduced_product(const Vector& g, const Vector& h) const no
 
 GiOutcome DualActiveSet::solve(ConstraintSet& set, const int* warm, int num_warm,
                                int iteration_limit, int& iterations) noexcept {
-  const int n = n_;
+  return with_size(n_, [&](auto size) {
+    return solve_n<size()>(set, warm, num_warm, iteration_limit, iterations);
+  });
+}
+
+template <int N>
+GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_warm,
+                                 int iteration_limit, int& iterations) noexcept {
+  constexpr int n = N;
   for (int j = 0; j < q_; ++j) {
     is_active_[static_cast<std::size_t>(active_[static_cast<std::size_t>(j)])] = 0;
   }
   q_ = 0;
   J_ = J0_;  // fresh L^{-T}: rotations of earlier solves would accumulate rounding
-  R_.setZero(n, n);
-  np_.resize(n);
-  d_.resize(n);
-  z_.resize(n);
-  r_.resize(n);
+  // R needs no clearing: add_constraint writes all of column q (zeros below the diagonal).
   // Unconstrained minimiser u = -J J^T f.
   for (int i = 0; i < n; ++i) {
     double s = 0.0;
@@ -205,7 +223,7 @@ GiOutcome DualActiveSet::solve(ConstraintSet& set, const int* warm, int num_warm
       if (t2 <= t1) {
         lambda_[static_cast<std::size_t>(q_)] = lambda_p;
         active_[static_cast<std::size_t>(q_)] = p;
-        add_constraint();
+        add_constraint<N>();
         is_active_[static_cast<std::size_t>(p)] = 1;
         if (!from_warm && ++iterations > iteration_limit) {
           return GiOutcome::kIterationLimit;
@@ -213,7 +231,7 @@ GiOutcome DualActiveSet::solve(ConstraintSet& set, const int* warm, int num_warm
         break;
       }
       is_active_[static_cast<std::size_t>(active_[static_cast<std::size_t>(k_drop)])] = 0;
-      drop_constraint(k_drop);
+      drop_constraint<N>(k_drop);
       from_warm = false;
       if (++iterations > iteration_limit) {
         return GiOutcome::kIterationLimit;
@@ -222,10 +240,11 @@ GiOutcome DualActiveSet::solve(ConstraintSet& set, const int* warm, int num_warm
   }
 }
 
+template <int N>
 void DualActiveSet::add_constraint() noexcept {
-  const int n = n_;
+  constexpr int n = N;
   // Zero d[q+1..n) from the bottom by rotations applied to the columns of J.
-  for (int j = n - 1; j > q_; --j) {
+  for (int j = n - 1; j > q_ && j > 0; --j) {  // (j > 0 always holds; it tells the compiler)
     double c = 0.0;
     double s = 0.0;
     if (!givens(d_[j - 1], d_[j], c, s)) {
@@ -240,14 +259,15 @@ void DualActiveSet::add_constraint() noexcept {
       J_(i, j) = -s * a + c * b;
     }
   }
-  for (int i = 0; i <= q_; ++i) {
-    R_(i, q_) = d_[i];
+  for (int i = 0; i < n; ++i) {
+    R_(i, q_) = i <= q_ ? d_[static_cast<std::size_t>(i)] : 0.0;
   }
   ++q_;
 }
 
+template <int N>
 void DualActiveSet::drop_constraint(int k) noexcept {
-  const int n = n_;
+  constexpr int n = N;
   for (int j = k; j < q_ - 1; ++j) {
     const auto js = static_cast<std::size_t>(j);
     active_[js] = active_[js + 1];

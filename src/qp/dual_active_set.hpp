@@ -16,6 +16,10 @@ namespace cbfstl::qp::internal {
 
 enum class GiOutcome { kOptimal, kInfeasible, kIterationLimit };
 
+/// Fixed 8 x 8 storage: a compile-time column stride, so that the size-templated kernels
+/// (fixed_size.hpp) index without multiplications by a run-time size.
+using Square = Eigen::Matrix<double, kMaxVariables, kMaxVariables>;
+
 class DualActiveSet {
  public:
   explicit DualActiveSet(int max_constraints);
@@ -23,6 +27,13 @@ class DualActiveSet {
   /// Factors H (n x n, symmetric) and keeps f; false when a Cholesky pivot is not above
   /// min_pivot_ratio times the largest diagonal entry (not positive definite).
   bool factor(const Matrix& H, const Vector& f, double min_pivot_ratio) noexcept;
+  /// The factor L^{-T} of the last factor() call, and a way to put a saved one back (so that
+  /// an unchanged H is never factored twice).
+  [[nodiscard]] const Square& factor_matrix() const noexcept { return J0_; }
+  [[nodiscard]] int factor_size() const noexcept { return n_; }
+  void load_factor(const Square& inverse_factor, int n) noexcept;
+  /// Replaces f, keeping the factorisation.
+  void set_linear(const Vector& f) noexcept { f_ = f; }
 
   /// Runs the method from the unconstrained minimiser of the factored problem, first trying
   /// the constraints in warm[0..num_warm) (in order) when violated. `iterations` counts
@@ -41,21 +52,28 @@ class DualActiveSet {
   [[nodiscard]] double reduced_product(const Vector& g, const Vector& h) const noexcept;
 
  private:
+  template <int N>
+  bool factor_n(const Matrix& H, double min_pivot_ratio) noexcept;
+  template <int N>
+  GiOutcome solve_n(ConstraintSet& set, const int* warm, int num_warm, int iteration_limit,
+                    int& iterations) noexcept;
+  template <int N>
   void add_constraint() noexcept;
+  template <int N>
   void drop_constraint(int k) noexcept;
 
   int n_ = 0;
   int q_ = 0;
-  Matrix L_;
-  Matrix J0_;  // L^{-T} as factored
-  Matrix J_;
-  Matrix R_;
+  Square L_ = Square::Zero();
+  Square J0_ = Square::Zero();  // L^{-T} as factored
+  Square J_ = Square::Zero();
+  Square R_ = Square::Zero();
   Vector u_;
   Vector f_;
-  Vector np_;  // normal of the constraint being added
-  Vector d_;   // J^T np
-  Vector z_;   // primal step direction
-  Vector r_;   // dual step direction
+  std::array<double, kMaxVariables> np_{};  // normal of the constraint being added
+  std::array<double, kMaxVariables> d_{};   // J^T np
+  std::array<double, kMaxVariables> z_{};   // primal step direction
+  std::array<double, kMaxVariables> r_{};   // dual step direction
   std::array<int, kMaxVariables> active_{};
   std::array<double, kMaxVariables> lambda_{};
   std::vector<char> is_active_;

@@ -1,16 +1,47 @@
 #include "qp/residuals.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+
+#include "qp/fixed_size.hpp"
 
 namespace cbfstl::qp::internal {
 
 namespace {
 
+// Row i of the row-major A times u; raw loops because n <= 8 and Eigen's dynamic-size
+// dot/gemv set-up costs more than the arithmetic here.
+double row_dot(const Problem& problem, int i, const Vector& u) noexcept {
+  const int n = problem.num_variables();
+  const double* a = problem.A.data() + static_cast<Eigen::Index>(i) * problem.A.cols();
+  double s = 0.0;
+  for (int v = 0; v < n; ++v) {
+    s += a[v] * u[v];
+  }
+  return s;
+}
+
+double row_norm2(const Problem& problem, int i) noexcept {
+  const int n = problem.num_variables();
+  const double* a = problem.A.data() + static_cast<Eigen::Index>(i) * problem.A.cols();
+  double s = 0.0;
+  for (int v = 0; v < n; ++v) {
+    s += a[v] * a[v];
+  }
+  return s;
+}
+
 double cone_norm(const Cone& cone, const Vector& u) noexcept {
+  const auto rows = cone.C.rows();
+  const auto cols = cone.C.cols();
   double sum = 0.0;
-  for (int j = 0; j < cone.C.rows(); ++j) {
-    const double r = cone.C.row(j).dot(u) + cone.c[j];
+  for (Eigen::Index j = 0; j < rows; ++j) {
+    double r = cone.c[j];
+    for (Eigen::Index v = 0; v < cols; ++v) {
+      r += cone.C(j, v) * u[v];
+    }
     sum += r * r;
   }
   return std::sqrt(sum);
@@ -21,9 +52,9 @@ double cone_norm(const Cone& cone, const Vector& u) noexcept {
 double max_row_violation(const Problem& problem, const Vector& u) noexcept {
   double worst = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < problem.num_rows(); ++i) {
-    const double norm = problem.A.row(i).norm();
+    const double norm = std::sqrt(row_norm2(problem, i));
     if (norm > 0.0) {
-      worst = std::max(worst, (problem.b[i] - problem.A.row(i).dot(u)) / norm);
+      worst = std::max(worst, (problem.b[i] - row_dot(problem, i, u)) / norm);
     }
   }
   return worst;
@@ -38,10 +69,10 @@ double max_violation(const Problem& problem, const Vector& u, bool rows,
       if (inv_norm != nullptr) {
         scale = (*inv_norm)[i];
       } else {
-        const double norm = problem.A.row(i).norm();
+        const double norm = std::sqrt(row_norm2(problem, i));
         scale = norm > 0.0 ? 1.0 / norm : 0.0;
       }
-      const double gap = problem.b[i] - problem.A.row(i).dot(u);
+      const double gap = problem.b[i] - row_dot(problem, i, u);
       worst = std::max(worst, scale > 0.0 ? gap * scale : gap);
     }
   }
@@ -55,68 +86,112 @@ double max_violation(const Problem& problem, const Vector& u, bool rows,
   return worst;
 }
 
-void compute_residuals(const Problem& problem, Result& result,
-                       const Eigen::VectorXd* inv_norm) noexcept {
-  const int n = problem.num_variables();
-  const Vector& u = result.u;
-  result.primal_residual = max_violation(problem, u, true, inv_norm);
+namespace {
+
+template <int N>
+void compute_residuals_n(const Problem& problem, Result& result,
+                         const Eigen::VectorXd* inv_norm) noexcept {
+  constexpr int n = N;
+  const int m = problem.num_rows();
+  const Vector& u_vector = result.u;
+  std::array<double, n> u{};
+  for (int v = 0; v < n; ++v) {
+    u[static_cast<std::size_t>(v)] = u_vector[v];
+  }
   auto row_norm = [&](int i) {
     if (inv_norm != nullptr) {
       const double s = (*inv_norm)[i];
       return s > 0.0 ? 1.0 / s : 0.0;
     }
-    return problem.A.row(i).norm();
+    return std::sqrt(row_norm2(problem, i));
   };
 
-  // Stationarity H u + f - A^T lambda - z + sum C^T w, relative to its largest term.
-  const Vector hu = problem.H * u;
-  Vector stationarity = hu + problem.f;
-  double scale = std::max(hu.lpNorm<Eigen::Infinity>(), problem.f.lpNorm<Eigen::Infinity>());
+  // One pass over the rows: the primal violation of every row and, for the rows with a
+  // multiplier (few), their stationarity terms. Stationarity is
+  // H u + f - A^T lambda - z + sum C^T w, relative to its largest term.
+  std::array<double, kMaxVariables> stationarity{};
+  double scale = 0.0;
+  for (int v = 0; v < n; ++v) {
+    double hu = 0.0;
+    for (int w = 0; w < n; ++w) {
+      hu += problem.H(v, w) * u[w];
+    }
+    stationarity[static_cast<std::size_t>(v)] = hu + problem.f[v];
+    scale = std::max({scale, std::abs(hu), std::abs(problem.f[v])});
+  }
+  double primal = 0.0;
   double largest = 1.0;  // largest multiplier (rows scaled by ||a_i||)
-  for (int i = 0; i < problem.num_rows(); ++i) {
+  const Eigen::Index stride = problem.A.cols();
+  for (int i = 0; i < m; ++i) {
+    const double* a = problem.A.data() + static_cast<Eigen::Index>(i) * stride;
+    double dot = 0.0;
+    for (int v = 0; v < n; ++v) {
+      dot += a[v] * u[v];
+    }
+    const double gap = problem.b[i] - dot;
+    double s = 0.0;
+    if (inv_norm != nullptr) {
+      s = (*inv_norm)[i];
+    } else {
+      const double norm = std::sqrt(row_norm2(problem, i));
+      s = norm > 0.0 ? 1.0 / norm : 0.0;
+    }
+    primal = std::max(primal, s > 0.0 ? gap * s : gap);
     const double lambda = result.row_multipliers[i];
     if (lambda == 0.0) {
       continue;
     }
     largest = std::max(largest, std::abs(lambda) * row_norm(i));
     for (int v = 0; v < n; ++v) {
-      const double term = lambda * problem.A(i, v);
-      stationarity[v] -= term;
+      const double term = lambda * a[v];
+      stationarity[static_cast<std::size_t>(v)] -= term;
       scale = std::max(scale, std::abs(term));
     }
   }
   for (int j = 0; j < n; ++j) {
+    primal = std::max({primal, problem.lower[j] - u[j], u[j] - problem.upper[j]});
     const double z = result.bound_multipliers[j];
-    stationarity[j] -= z;
+    stationarity[static_cast<std::size_t>(j)] -= z;
     scale = std::max(scale, std::abs(z));
     largest = std::max(largest, std::abs(z));
   }
+  std::array<double, kMaxCones> cone_norms{};
   for (int k = 0; k < problem.num_cones(); ++k) {
     const auto ks = static_cast<std::size_t>(k);
     const Cone& cone = problem.cones[ks];
+    cone_norms[ks] = cone_norm(cone, u_vector);
+    primal = std::max(primal, cone_norms[ks] - cone.d);
     const auto& w = result.cone_duals[ks];
     if (w.size() != cone.C.rows() || result.cone_multipliers[ks] == 0.0) {
       continue;
     }
     largest = std::max(largest, result.cone_multipliers[ks]);
     for (int v = 0; v < n; ++v) {
-      const double term = cone.C.col(v).dot(w);
-      stationarity[v] += term;
+      double term = 0.0;
+      for (Eigen::Index j = 0; j < cone.C.rows(); ++j) {
+        term += cone.C(j, v) * w[j];
+      }
+      stationarity[static_cast<std::size_t>(v)] += term;
       scale = std::max(scale, std::abs(term));
     }
   }
-  result.dual_residual = stationarity.lpNorm<Eigen::Infinity>() / (1.0 + scale);
+  result.primal_residual = primal;
+  double dual = 0.0;
+  for (int v = 0; v < n; ++v) {
+    dual = std::max(dual, std::abs(stationarity[static_cast<std::size_t>(v)]));
+  }
+  result.dual_residual = dual / (1.0 + scale);
 
   // Complementarity as the NCP function min(|multiplier|, |slack|), both relative.
   double comp = 0.0;
   auto pair = [&](double multiplier, double slack) {
     comp = std::max(comp, std::min(std::abs(multiplier) / largest, std::abs(slack)));
   };
-  for (int i = 0; i < problem.num_rows(); ++i) {
+  for (int i = 0; i < m; ++i) {
     const double lambda = result.row_multipliers[i];
     if (lambda != 0.0) {
       const double norm = row_norm(i);
-      const double slack = problem.A.row(i).dot(u) - problem.b[i] + result.relaxation * norm;
+      const double slack = row_dot(problem, i, u_vector) - problem.b[i] + result.relaxation * norm;
       pair(lambda * norm, slack / (norm + std::abs(problem.b[i])));
     }
   }
@@ -132,10 +207,18 @@ void compute_residuals(const Problem& problem, Result& result,
     const auto ks = static_cast<std::size_t>(k);
     const Cone& cone = problem.cones[ks];
     if (result.cone_multipliers[ks] != 0.0 && cone.d > 0.0) {
-      pair(result.cone_multipliers[ks], (cone.d - cone_norm(cone, u)) / (1.0 + cone.d));
+      pair(result.cone_multipliers[ks], (cone.d - cone_norms[ks]) / (1.0 + cone.d));
     }
   }
   result.complementarity = comp;
+}
+
+}  // namespace
+
+void compute_residuals(const Problem& problem, Result& result,
+                       const Eigen::VectorXd* inv_norm) noexcept {
+  with_size(problem.num_variables(),
+            [&](auto size) { compute_residuals_n<size()>(problem, result, inv_norm); });
 }
 
 }  // namespace cbfstl::qp::internal

@@ -70,14 +70,28 @@ bool finite(double x) noexcept { return std::isfinite(x); }
 
 template <typename Derived>
 bool all_finite(const Eigen::DenseBase<Derived>& m) noexcept {
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) {
-      if (!finite(m(i, j))) {
-        return false;
-      }
+  // x * 0 is 0 for finite x and NaN for NaN and infinities: one branch for the whole block.
+  double zero = 0.0;
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      zero += m(i, j) * 0.0;
     }
   }
-  return true;
+  return zero == 0.0;
+}
+
+// Element-wise equality (NaN never equal), without Eigen's dynamic-size reduction set-up.
+bool same_matrix(const Matrix& a, const Matrix& b) noexcept {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) {
+    return false;
+  }
+  bool same = true;
+  for (Eigen::Index j = 0; j < a.cols(); ++j) {
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      same = same && a(i, j) == b(i, j);
+    }
+  }
+  return same;
 }
 
 }  // namespace
@@ -90,6 +104,7 @@ struct Solver::Workspace {
         gi(cap.max_rows + 2 * cap.num_variables + internal::kMaxEqualities) {}
 
   [[nodiscard]] bool valid(const Problem& p, const Result& result) noexcept;
+  void use_h_factor() noexcept;  // gi gets the saved factor of H and the problem's f
   [[nodiscard]] bool prepare_cones() noexcept;
   GiOutcome evaluate() noexcept;
   bool factor_mu() noexcept;  // factors H + sum 2 mu C^T C into gi
@@ -98,6 +113,7 @@ struct Solver::Workspace {
   double cone_gap(int k) noexcept;
   void fill(Result& result, Status status, double relaxation) noexcept;
   void fill_point(Result& result, Status status, const Vector& u) noexcept;
+  void set_point(Result& result, Status status, const Vector& u) noexcept;  // no residuals
 
   Capacity capacity;
   SolverSettings settings;
@@ -105,7 +121,11 @@ struct Solver::Workspace {
   internal::DualActiveSet gi;
   const Problem* problem = nullptr;
   int n = 0;
-  Matrix H;  // symmetrised problem H
+  Matrix H;                   // symmetrised problem H
+  Matrix h_given;             // the problem H that H and h_factor were made from
+  internal::Square h_factor;  // L^{-T} for H = L L^T
+  double max_h = 0.0;         // max |H_ij|
+  bool h_valid = false;       // h_given passed validation and factored
   Matrix H_mu;
   Vector f_mu;
   Vector residual;
@@ -138,7 +158,7 @@ bool Solver::Workspace::valid(const Problem& p, const Result& result) noexcept {
       p.b.size() < m || p.lower.size() != n || p.upper.size() != n) {
     return false;
   }
-  if (!all_finite(p.H) || !all_finite(p.f)) {
+  if (!all_finite(p.f)) {
     return false;  // A and b: in ConstraintSet::prepare
   }
   for (int j = 0; j < n; ++j) {
@@ -155,24 +175,47 @@ bool Solver::Workspace::valid(const Problem& p, const Result& result) noexcept {
       return false;
     }
   }
-  const double max_h = p.H.cwiseAbs().maxCoeff();
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < i; ++j) {
-      if (std::abs(p.H(i, j) - p.H(j, i)) > kSymmetry * max_h) {
-        return false;
+  // A control loop solves with the same H step after step: when it equals (bit for bit, so
+  // a NaN never matches) the last valid one, its checks and its factorisation still hold.
+  if (!(h_valid && same_matrix(h_given, p.H))) {
+    h_valid = false;
+    if (!all_finite(p.H)) {
+      return false;
+    }
+    const double given_max = p.H.cwiseAbs().maxCoeff();
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < i; ++j) {
+        if (std::abs(p.H(i, j) - p.H(j, i)) > kSymmetry * given_max) {
+          return false;
+        }
       }
     }
+    H = 0.5 * (p.H + p.H.transpose());
+    max_h = H.cwiseAbs().maxCoeff();
+    gi_holds_h = false;
+    if (!gi.factor(H, p.f, kPivotRatio)) {
+      return false;
+    }
+    h_factor = gi.factor_matrix();
+    h_given = p.H;
+    h_valid = true;
+    gi_holds_h = true;
   }
-  H = 0.5 * (p.H + p.H.transpose());
-  f_mu = p.f;
-  gi_holds_h = gi.factor(H, f_mu, kPivotRatio);
-  return gi_holds_h;
+  use_h_factor();
+  return true;
+}
+
+void Solver::Workspace::use_h_factor() noexcept {
+  if (!gi_holds_h) {
+    gi.load_factor(h_factor, n);
+    gi_holds_h = true;
+  }
+  gi.set_linear(problem->f);
 }
 
 bool Solver::Workspace::prepare_cones() noexcept {
   num_soc = 0;
   bool consistent = true;
-  const double max_h = H.cwiseAbs().maxCoeff();
   for (int k = 0; k < problem->num_cones(); ++k) {
     const auto ks = static_cast<std::size_t>(k);
     const Cone& cone = problem->cones[ks];
@@ -224,12 +267,13 @@ GiOutcome Solver::Workspace::evaluate() noexcept {
   for (int l = 0; l < num_soc; ++l) {
     plain = plain && mu[static_cast<std::size_t>(soc[static_cast<std::size_t>(l)])] <= 0.0;
   }
-  if (!(plain && gi_holds_h)) {
-    gi_holds_h = false;  // a failed factorisation leaves gi unusable
+  if (plain) {
+    use_h_factor();
+  } else {
+    gi_holds_h = false;
     if (!factor_mu()) {
       return GiOutcome::kInfeasible;
     }
-    gi_holds_h = plain;
   }
   const GiOutcome outcome = gi.solve(set, warm.data(), num_warm, iteration_limit, iterations);
   if (outcome == GiOutcome::kOptimal) {
@@ -251,11 +295,20 @@ bool Solver::Workspace::factor_mu() noexcept {
     }
     const Cone& cone = problem->cones[k];
     const double w = 2.0 * mu[k];
+    const auto rows = cone.C.rows();
     for (int a = 0; a < n; ++a) {
       for (int b = 0; b < n; ++b) {
-        H_mu(a, b) += w * cone.C.col(a).dot(cone.C.col(b));
+        double s = 0.0;
+        for (Eigen::Index j = 0; j < rows; ++j) {
+          s += cone.C(j, a) * cone.C(j, b);
+        }
+        H_mu(a, b) += w * s;
       }
-      f_mu[a] += w * cone.C.col(a).dot(cone.c);
+      double s = 0.0;
+      for (Eigen::Index j = 0; j < rows; ++j) {
+        s += cone.C(j, a) * cone.c[j];
+      }
+      f_mu[a] += w * s;
     }
   }
   return gi.factor(H_mu, f_mu, 0.0);
@@ -352,9 +405,22 @@ GiOutcome Solver::Workspace::solve_qp(double shift, bool rows) noexcept {
 }
 
 void Solver::Workspace::fill_point(Result& result, Status status, const Vector& u) noexcept {
+  set_point(result, status, u);
+  internal::compute_residuals(*problem, result, &set.inv_norms());
+}
+
+void Solver::Workspace::set_point(Result& result, Status status, const Vector& u) noexcept {
   result.status = status;
   result.u = u;
-  result.objective = 0.5 * u.dot(problem->H * u) + problem->f.dot(u);
+  double objective = 0.0;
+  for (int a = 0; a < n; ++a) {
+    double hu = 0.0;
+    for (int b = 0; b < n; ++b) {
+      hu += problem->H(a, b) * u[b];
+    }
+    objective += u[a] * (0.5 * hu + problem->f[a]);
+  }
+  result.objective = objective;
   result.iterations = iterations;
   result.row_multipliers.head(problem->num_rows()).setZero();
   result.bound_multipliers.setZero(n);
@@ -365,11 +431,10 @@ void Solver::Workspace::fill_point(Result& result, Status status, const Vector& 
   }
   result.num_active = 0;
   result.relaxation = 0.0;
-  internal::compute_residuals(*problem, result, &set.inv_norms());
 }
 
 void Solver::Workspace::fill(Result& result, Status status, double relaxation) noexcept {
-  fill_point(result, status, gi.u());
+  set_point(result, status, gi.u());
   result.relaxation = relaxation;
   std::array<bool, kMaxCones> cone_active{};
   const int m = problem->num_rows();

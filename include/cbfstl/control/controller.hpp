@@ -31,6 +31,9 @@ class Controller {
 
   /// The STL barrier to enforce (not owned; null = none).
   void set_stl_barrier(cbf::BarrierProvider* provider) noexcept;
+  /// false: no obstacle and people rows, because the STL barrier carries them (folded safety,
+  /// cbf::FoldedSafetyBarrier). Default true.
+  void set_separate_safety_rows(bool enabled) noexcept { separate_safety_rows_ = enabled; }
 
   /// One control step. Never throws, never allocates; `result.input` is always finite.
   void step(const Observation& observation, StepResult& result) noexcept;
@@ -69,6 +72,7 @@ class Controller {
   cbf::FieldOfViewTerm fov_term_;
   cbf::StlBarrierTerm stl_term_;
 
+  bool separate_safety_rows_ = true;
   int num_inputs_;
   int stl_slack_column_;
   int fov_slack_column_;

@@ -32,9 +32,10 @@ if(CBFSTL_SANITIZE)
 endif()
 
 # The library, one static library per module; dependencies point one way:
-# model, qp, stl (leaves) <- cbf <- control <- sim <- io <- apps.
-set(CBFSTL_MODULES model qp stl cbf control sim io CACHE STRING
-    "Modules to build (all by default; a subset is for working on one module alone)")
+# model, qp, stl (leaves) <- cbf <- control <- sim <- io <- report, video <- apps.
+# A plain variable, not a cache entry: a cached list would keep an existing build directory
+# on the modules it was first configured with.
+set(CBFSTL_MODULES model qp stl cbf control sim io report video)
 foreach(module IN LISTS CBFSTL_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})

@@ -1,8 +1,8 @@
 # The reference scenario (method.md section 7, the paper's Fig. 2 story): the robot waits at
 # ChargePose; when it detects the user it goes to HomePose, guides the user to Platform2
 # past static obstacles and two crossing pedestrians, then returns to HomePose through the
-# obstacle-free Corridor. Draft numbers: to be tuned once closed-loop runs work.
-# Format: docs/scenario.md.
+# obstacle-free Corridor. Its numbers and why: docs/reference-scenario.md. Variants extend
+# it (reference-*.yaml). Format: docs/scenario.md.
 name: reference
 description: >-
   20 m x 12 m hall; ChargePose -> HomePose -> Platform2 (guiding the user) -> HomePose via
@@ -39,7 +39,9 @@ user:
     slot_bearing: 180 deg       # behind the robot, inside the FOV sector
     reaction_time: 0.4
     max_speed: 1.3
-    gain: 1.5
+    gain: 1.0                   # closes a gap with a 1 s time constant: at the robot's 1 m/s
+                                # the user lags ~1 m, enough to leave a 90 deg sector without
+                                # the FOV rows (reference-no-fov); 1.5 never leaves it
     velocity_noise: 0.05
   detection: {range: 3}
 
@@ -89,6 +91,13 @@ controller:
   obstacles: {robot_radius: 0.3, safety_margin: 0.1}
   people: {robot_radius: 0.3, safety_margin: 0.2}
   fov: {width: 90 deg, bearing: 180 deg, min_distance: 0.6, max_distance: 3.0}
+
+metrics:
+  # The guiding phase, over which the user must stay in view: from HomePose reached (task 1
+  # done) to Platform2 reached (task 2 done).
+  guiding:
+    from: {task: 1}
+    to: {task: 2}
 
 sim:
   period: 0.02     # T_s [s]

@@ -29,6 +29,13 @@ foreach(module IN LISTS _support_modules)
                                                       PRIVATE cbfstl_warnings)
 endforeach()
 
+# The counting allocator (tests/support/counting/) replaces the global operator new, so it is
+# linked only into the tests that prove a hot path allocates nothing: those whose name contains
+# `alloc`.
+add_library(cbfstl_test_allocation_counter STATIC support/counting/allocation_counter.cpp)
+target_link_libraries(cbfstl_test_allocation_counter PRIVATE cbfstl_warnings)
+target_include_directories(cbfstl_test_allocation_counter PUBLIC support/counting)
+
 function(cbfstl_link_test_support target stem)
   string(REGEX MATCH "^[a-z0-9]+" module ${stem})
   if(TARGET cbfstl_test_support_${module})
@@ -47,6 +54,9 @@ foreach(kind unit property reference integration)
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE GTest::gtest_main cbfstl_warnings)
     cbfstl_link_test_support(${target} ${stem})
+    if(stem MATCHES "alloc")
+      target_link_libraries(${target} PRIVATE cbfstl_test_allocation_counter)
+    endif()
     add_test(NAME ${kind}.${name} COMMAND ${target})
     set_tests_properties(${kind}.${name} PROPERTIES LABELS ${kind} TIMEOUT 900)
   endforeach()
@@ -63,4 +73,11 @@ foreach(kind unit property reference integration)
              COMMAND bash ${script} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties(${kind}.${name} PROPERTIES LABELS ${kind} TIMEOUT 900)
   endforeach()
+endforeach()
+
+# A test that holds wall-clock time to a budget runs alone, not beside the rest of a busy suite.
+foreach(timed integration.report_large)
+  if(TEST ${timed})
+    set_tests_properties(${timed} PROPERTIES RUN_SERIAL TRUE)
+  endif()
 endforeach()

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "monitor_command.hpp"
+#include "report_command.hpp"
 #include "run_command.hpp"
 #include "validate_command.hpp"
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   cbfstl::app::add_monitor_command(app, exit_code);
   cbfstl::app::add_validate_command(app, exit_code);
   cbfstl::app::add_run_command(app, exit_code);
+  cbfstl::app::add_report_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

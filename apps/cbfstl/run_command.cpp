@@ -8,7 +8,9 @@
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/run.hpp"
 #include "cbfstl/io/scenario.hpp"
+#include "cbfstl/report/report.hpp"
 #include "reference_scenario.hpp"
+#include "video_options.hpp"
 
 namespace cbfstl::app {
 namespace {
@@ -20,6 +22,8 @@ struct RunArguments {
   std::optional<double> duration;
   std::string dump_qp;
   bool no_step_time = false;
+  bool no_report = false;
+  VideoArguments video;
 };
 
 int run(const RunArguments& args) {
@@ -39,7 +43,14 @@ int run(const RunArguments& args) {
   }
   fmt::print("{}", io::summary_text(outcome.summary));
   for (const auto& path : outcome.written) fmt::print("wrote {}\n", path.string());
+  if (!args.no_report) {
+    // Built from the files just written, exactly as `cbfstl report DIR` would.
+    const std::filesystem::path report_path = options.out_dir / "report.html";
+    report::write_report(options.out_dir, report_path);
+    fmt::print("wrote {}\n", report_path.string());
+  }
   if (!args.dump_qp.empty()) fmt::print("wrote {} ({} QPs)\n", args.dump_qp, outcome.qp_lines);
+  write_video_if_requested(options.out_dir, args.video);
   return outcome.passed() ? 0 : 1;
 }
 
@@ -50,7 +61,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "run",
       "Simulate a scenario (default: the embedded reference scenario), check the executed "
-      "trace against its specification and write trace.csv, events.json and summary.json.\n"
+      "trace against its specification and write trace.csv, events.json, summary.json, "
+      "scene.json, people.csv and report.html.\n"
       "Exit code: 0 = specification satisfied and no safety violation, 1 = not, 2 = error.");
   cmd->add_option("scenario", args->scenario, "Scenario file (YAML); see docs/scenario.md")
       ->check(CLI::ExistingFile);
@@ -64,6 +76,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-step-time", args->no_step_time,
                 "Leave the wall-clock step_time_us column out of trace.csv, so that equal "
                 "seeds give byte-identical files");
+  cmd->add_flag("--no-report", args->no_report,
+                "Do not write report.html (the self-contained HTML report; `cbfstl report DIR` "
+                "builds it later)");
+  add_video_options(cmd, args->video);
   cmd->callback([args, &exit_code] {
     try {
       exit_code = run(*args);

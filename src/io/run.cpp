@@ -6,8 +6,11 @@
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/events.hpp"
+#include "cbfstl/io/people_csv.hpp"
 #include "cbfstl/io/qp_log.hpp"
+#include "cbfstl/io/scene_json.hpp"
 #include "cbfstl/io/trace_csv_writer.hpp"
+#include "cbfstl/sim/folded_mission.hpp"
 #include "cbfstl/sim/metrics.hpp"
 #include "cbfstl/sim/runner.hpp"
 #include "cbfstl/sim/spec_mission.hpp"
@@ -68,10 +71,6 @@ std::vector<SummaryTask> summary_tasks(const stl::Specification& spec, sim::Spec
 }  // namespace
 
 RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
-  if (scenario.obstacle_mode == ObstacleMode::kFolded) {
-    throw Error(scenario.source.string() +
-                ": controller.obstacle_mode = folded: not supported yet (use separate)");
-  }
   sim::RunnerSettings runner_settings = scenario.runner;
   if (options.seed) runner_settings.seed = *options.seed;
   if (options.duration) runner_settings.duration = *options.duration;
@@ -84,6 +83,8 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
     controller_settings.sampling_period = runner_settings.period;
   }
   control::Controller controller(*robot, scenario.world.obstacles(), controller_settings);
+  const bool folded = scenario.obstacle_mode == ObstacleMode::kFolded;
+  controller.set_separate_safety_rows(!folded);
 
   RunOutcome outcome;
   std::unique_ptr<sim::SpecMission> mission;
@@ -100,8 +101,19 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
     tasks = summary_tasks(scenario.specification.parsed, *mission);
   }
 
+  // Folded: obstacles and people are always-terms of the STL barrier (cbf/folded_safety.hpp).
+  std::unique_ptr<sim::FoldedMission> folded_mission;
+  if (folded) {
+    const cbf::FoldedSafetySettings fold{.eta = scenario.barrier.eta,
+                                         .obstacles = controller_settings.obstacles,
+                                         .people = controller_settings.people};
+    folded_mission =
+        std::make_unique<sim::FoldedMission>(mission.get(), scenario.world.obstacles(), fold);
+  }
   sim::Runner runner(controller, scenario.crowd, scenario.user.follower, scenario.user.detection,
-                     runner_settings, mission.get());
+                     runner_settings,
+                     folded_mission ? static_cast<sim::Mission*>(folded_mission.get())
+                                    : static_cast<sim::Mission*>(mission.get()));
   std::unique_ptr<QpDump> dump;
   if (!options.dump_qp.empty()) {
     dump = std::make_unique<QpDump>(options.dump_qp);
@@ -115,9 +127,18 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   sim::MetricsSettings metrics_settings;
   metrics_settings.robot_radius = controller_settings.obstacles.robot_radius;
   metrics_settings.user_radius = controller_settings.people.user_radius;
-  // The guiding phase: from the user's detection (the specification's clock start) to the end.
+  // The guiding phase (scenario metrics.guiding, default detection .. end), and "in view" as
+  // the FOV rows define it: inside the sector and, with the band on, within its distances.
   const std::optional<double> detected = detection_time(trace);
-  if (detected) metrics_settings.view_from = *detected;
+  const PhaseInterval phase = resolve_guiding_phase(
+      scenario.guiding, trace, detected, has_spec ? &scenario.specification.parsed : nullptr,
+      mission ? &mission->specification_barrier() : nullptr);
+  metrics_settings.view_from = phase.from_s;
+  metrics_settings.view_to = phase.to_s;
+  if (controller_settings.fov.distance_band) {
+    metrics_settings.view_min_distance = controller_settings.fov.min_distance;
+    metrics_settings.view_max_distance = controller_settings.fov.max_distance;
+  }
   const sim::Metrics metrics =
       sim::compute_metrics(trace, scenario.world, &scenario.crowd, metrics_settings);
 
@@ -127,6 +148,8 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   input.speed_cap_mps = controller_settings.max_speed;
   input.guiding_from_s = metrics_settings.view_from;
   input.guiding_to_s = metrics_settings.view_to;
+  input.guiding_phase = scenario.guiding.describe();
+  input.view_required = controller_settings.enable_fov;
   input.specification = has_spec ? &scenario.specification.parsed : nullptr;
   input.tasks = std::move(tasks);
   input.spec_start = detected;
@@ -142,6 +165,19 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
       events_path, extract_events(trace, names, scenario.world, &scenario.crowd, metrics_settings));
   write_summary_json(summary_path, outcome.summary);
   outcome.written = {trace_path, events_path, summary_path};
+
+  // The static scene and the pedestrians over time, for the report and the video.
+  SceneInput scene{.scenario = &scenario,
+                   .runner = runner_settings,
+                   .controller = controller_settings,
+                   .tasks = mission ? scene_tasks(mission->specification_barrier(), names)
+                                    : std::vector<SceneTask>{},
+                   .spec_start = detected};
+  const std::filesystem::path scene_path = options.out_dir / "scene.json";
+  const std::filesystem::path people_path = options.out_dir / "people.csv";
+  write_scene_json(scene_path, scene, trace);
+  write_people_csv_file(people_path, scenario.crowd, trace);
+  outcome.written.insert(outcome.written.end(), {scene_path, people_path});
   return outcome;
 }
 

@@ -1,7 +1,9 @@
 #include "cbfstl/io/scenario.hpp"
 
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
+#include <vector>
 
 #include "io/yaml_sections.hpp"
 
@@ -12,11 +14,11 @@ namespace {
 // Runs a settings struct's validate() and re-throws at the position of the value it names.
 template <class S>
 void validate_section(YamlContext& context, const S& settings, const std::string& section,
-                      const YAML::Mark& mark) {
+                      const YAML::Node& at) {
   try {
     settings.validate();
   } catch (const Error& e) {
-    context.rethrow(e, section, mark);
+    context.rethrow(e, section, at);
   }
 }
 
@@ -52,8 +54,8 @@ void read_robot(YamlContext& context, const YAML::Node& node, Scenario& scenario
                                        robot.initial_place);
   }
   map.finish();
-  validate_section(context, robot.omni3, "robot.omni3", map.mark());
-  validate_section(context, robot.single_integrator, "robot.single_integrator", map.mark());
+  validate_section(context, robot.omni3, "robot.omni3", map.position());
+  validate_section(context, robot.single_integrator, "robot.single_integrator", map.position());
 }
 
 void read_user(YamlContext& context, const YAML::Node& node, Scenario& scenario) {
@@ -63,8 +65,8 @@ void read_user(YamlContext& context, const YAML::Node& node, Scenario& scenario)
   map.section("detection", user.detection);
   const YAML::Node initial = map.get("initial");
   map.finish();
-  validate_section(context, user.follower, "user.follower", map.mark());
-  validate_section(context, user.detection, "user.detection", map.mark());
+  validate_section(context, user.follower, "user.follower", map.position());
+  validate_section(context, user.detection, "user.detection", map.position());
   if (initial.IsDefined()) {
     std::string place;
     const Eigen::Vector3d pose =
@@ -83,27 +85,127 @@ void read_controller(YamlContext& context, const YAML::Node& node, Scenario& sce
   visit(map, scenario.controller);
   map.choice("obstacle_mode", scenario.obstacle_mode, kObstacleModeNames);
   map.finish();
-  validate_section(context, scenario.controller, "controller", map.mark());
+  validate_section(context, scenario.controller, "controller", map.position());
 }
 
 void read_sim(YamlContext& context, const YAML::Node& node, Scenario& scenario) {
   MapReader map(context, node, "sim");
   visit(map, scenario.runner);
   map.finish();
-  validate_section(context, scenario.runner, "sim", map.mark());
+  validate_section(context, scenario.runner, "sim", map.position());
+}
+
+/// Longest `extends` chain (a deeper one is almost certainly a mistake).
+constexpr int kMaxExtendsDepth = 16;
+
+YAML::Node parse(std::string_view yaml, const std::string& file_name) {
+  try {
+    return YAML::Load(std::string(yaml));
+  } catch (const YAML::ParserException& e) {
+    YamlContext::fail_in(file_name, e.mark, "invalid YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    YamlContext::fail_in(file_name, e.mark, std::string("invalid YAML: ") + e.what());
+  }
+}
+
+bool is_key(const YAML::Node& key, std::string_view name) {
+  return key.IsScalar() && key.Scalar() == name;
+}
+
+// The deep merge of `over` onto `base`: maps merge key by key (recursively), anything else
+// (a scalar, a list, null) in `over` replaces the base's value. The result shares its values
+// and keys with both documents, so every value keeps its file and position; the maps built
+// here are new (no position of their own). A key repeated in `over` stays repeated, so that
+// MapReader::finish() still reports it.
+YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return over;
+  YAML::Node merged(YAML::NodeType::Map);
+  std::vector<bool> used(over.size(), false);
+  for (const auto& entry : base) {
+    std::size_t i = 0;
+    bool found = false;
+    for (auto it = over.begin(); it != over.end(); ++it, ++i) {
+      if (!used[i] && entry.first.IsScalar() && is_key(it->first, entry.first.Scalar())) {
+        merged.force_insert(it->first, merge(entry.second, it->second));
+        used[i] = true;
+        found = true;
+        break;
+      }
+    }
+    if (!found) merged.force_insert(entry.first, entry.second);
+  }
+  std::size_t i = 0;
+  for (auto it = over.begin(); it != over.end(); ++it, ++i) {
+    if (!used[i]) merged.force_insert(it->first, it->second);
+  }
+  return merged;
+}
+
+// `root` without its top-level keys named in `drop`.
+YAML::Node without(const YAML::Node& root, std::initializer_list<std::string_view> drop) {
+  YAML::Node kept(YAML::NodeType::Map);
+  for (const auto& entry : root) {
+    bool dropped = false;
+    for (const std::string_view name : drop) dropped = dropped || is_key(entry.first, name);
+    if (!dropped) kept.force_insert(entry.first, entry.second);
+  }
+  return kept;
+}
+
+// Parses a document and, when it has `extends: FILE`, merges it onto that file (itself
+// resolved the same way). `chain` holds the files already on the way, for cycles.
+YAML::Node read_document(YamlContext& context, std::string_view yaml, const std::string& file_name,
+                         const std::filesystem::path& directory,
+                         std::vector<std::filesystem::path>& chain) {
+  const YAML::Node root = parse(yaml, file_name);
+  context.add_document(file_name, directory, root);
+  if (!root.IsMap()) return root;
+  YAML::Node extends(YAML::NodeType::Undefined);
+  bool has_extends = false;
+  for (const auto& entry : root) {
+    if (is_key(entry.first, "extends")) {
+      extends = entry.second;
+      has_extends = true;
+    }
+  }
+  if (!has_extends) return root;
+  const std::filesystem::path base = resolve(directory, read_string(context, extends, "extends"));
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(base, ec);
+  for (const std::filesystem::path& seen : chain) {
+    if (seen == canonical) context.fail(extends, "extends", "extends itself (a cycle of files)");
+  }
+  if (chain.size() >= kMaxExtendsDepth) {
+    context.fail(extends, "extends",
+                 "more than " + std::to_string(kMaxExtendsDepth) + " files extend each other");
+  }
+  std::string text;
+  try {
+    text = read_regular_file(base, "scenario file");
+  } catch (const Error& e) {
+    context.fail(extends, "extends", e.what());
+  }
+  chain.push_back(canonical);
+  const YAML::Node parent = read_document(context, text, base.string(), base.parent_path(), chain);
+  chain.pop_back();
+  if (!parent.IsMap() && !(parent.IsNull() || !parent.IsDefined())) {
+    context.fail(extends, "extends", "the extended file is not a map of keys");
+  }
+  // A variant is a run of its own: its name and description are not inherited.
+  const YAML::Node inherited =
+      parent.IsMap() ? without(parent, {"name", "description"}) : YAML::Node(YAML::NodeType::Map);
+  return merge(inherited, without(root, {"extends"}));
 }
 
 Scenario load(std::string_view yaml, const std::string& file_name,
               const std::filesystem::path& base) {
   YamlContext context(file_name);
-  YAML::Node document;
-  try {
-    document = YAML::Load(std::string(yaml));
-  } catch (const YAML::ParserException& e) {
-    context.fail_at(e.mark, "invalid YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    context.fail_at(e.mark, std::string("invalid YAML: ") + e.what());
+  std::vector<std::filesystem::path> chain;
+  if (!file_name.empty()) {
+    std::error_code ec;
+    chain.push_back(std::filesystem::weakly_canonical(resolve(base, file_name), ec));
   }
+  const YAML::Node document = read_document(context, yaml, file_name, base, chain);
   Scenario scenario;
   MapReader root(context, document, "");
   const YAML::Node name = root.get("name");
@@ -114,14 +216,15 @@ Scenario load(std::string_view yaml, const std::string& file_name,
     scenario.description = read_string(context, description, "description");
   }
   // Order matters: places before the poses that name them and the specification that uses
-  // them.
+  // them; the specification before the metrics that name its tasks.
   read_world(context, root.get("world"), scenario);
   read_robot(context, root.get("robot"), scenario);
   read_user(context, root.get("user"), scenario);
-  read_pedestrians(context, root.get("pedestrians"), base, scenario);
+  read_pedestrians(context, root.get("pedestrians"), scenario);
   read_controller(context, root.get("controller"), scenario);
-  read_specification(context, root.get("specification"), base, scenario);
+  read_specification(context, root.get("specification"), scenario);
   read_sim(context, root.get("sim"), scenario);
+  read_metrics(context, root.get("metrics"), scenario);
   root.finish();
   return scenario;
 }

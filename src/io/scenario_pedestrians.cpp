@@ -17,7 +17,7 @@ sim::Waypoint read_waypoint(YamlContext& context, const YAML::Node& node, const 
     waypoint.position = {read_number(context, node[0], path + "[0]"),
                          read_number(context, node[1], path + "[1]")};
     waypoint.speed = read_number(context, node[2], path + "[2]");
-    context.record(path + ".speed", node[2].Mark());
+    context.record(path + ".speed", node[2]);
     return waypoint;
   }
   if (node.IsMap()) {
@@ -67,16 +67,16 @@ sim::ScriptedPedestrian read_scripted(YamlContext& context, const YAML::Node& no
       std::string message = e.what();
       const std::string own = "constant_velocity";
       if (message.starts_with(own)) message = path + message.substr(own.size());
-      context.rethrow(Error(message), path, node.Mark());
+      context.rethrow(Error(message), path, node);
     }
   };
   if (velocity.IsDefined()) {
     if (waypoints.IsDefined()) {
-      context.fail_at(node.Mark(), path + ": give either waypoints or position + velocity");
+      context.fail_at(node, path + ": give either waypoints or position + velocity");
     }
-    if (!position.IsDefined()) context.fail_at(node.Mark(), path + ": missing key 'position'");
+    if (!position.IsDefined()) context.fail_at(node, path + ": missing key 'position'");
     if (map.has("at_end") || map.has("speed")) {
-      context.fail_at(node.Mark(),
+      context.fail_at(node,
                       path + ": at_end and speed apply to waypoints, not to a constant velocity");
     }
     const Eigen::Vector2d p0 = read_point(context, position, map.path_of("position"));
@@ -85,9 +85,9 @@ sim::ScriptedPedestrian read_scripted(YamlContext& context, const YAML::Node& no
       return sim::ScriptedPedestrian::constant_velocity(p0, v, radius, start_time, end_time);
     });
   }
-  if (position.IsDefined()) context.fail_at(node.Mark(), path + ": missing key 'velocity'");
+  if (position.IsDefined()) context.fail_at(node, path + ": missing key 'velocity'");
   if (!waypoints.IsDefined()) {
-    context.fail_at(node.Mark(), path + ": missing key 'waypoints' (or position + velocity)");
+    context.fail_at(node, path + ": missing key 'waypoints' (or position + velocity)");
   }
   if (!waypoints.IsSequence()) {
     context.fail(waypoints, map.path_of("waypoints"), "expected a list of waypoints");
@@ -104,8 +104,8 @@ sim::ScriptedPedestrian read_scripted(YamlContext& context, const YAML::Node& no
   return guarded([&] { return sim::ScriptedPedestrian(std::move(settings), path); });
 }
 
-TrackSource read_track_source(YamlContext& context, const YAML::Node& node, const std::string& path,
-                              const std::filesystem::path& base) {
+TrackSource read_track_source(YamlContext& context, const YAML::Node& node,
+                              const std::string& path) {
   if (!node.IsMap()) context.fail(node, path, "expected a map with a key 'file'");
   MapReader map(context, node, path);
   TrackSource source;
@@ -121,21 +121,20 @@ TrackSource read_track_source(YamlContext& context, const YAML::Node& node, cons
   map.field("max_people", s.max_people);
   map.field("radius", s.radius);
   map.finish();
-  if (!file.IsDefined()) context.fail_at(node.Mark(), path + ": missing key 'file'");
+  if (!file.IsDefined()) context.fail_at(node, path + ": missing key 'file'");
   const std::string written = read_string(context, file, map.path_of("file"));
-  source.file = resolve(base, written);
+  source.file = resolve(context.directory_of(file), written);
   try {
     s.validate(path);
   } catch (const Error& e) {
-    context.rethrow(e, path, node.Mark());
+    context.rethrow(e, path, node);
   }
   return source;
 }
 
 }  // namespace
 
-void read_pedestrians(YamlContext& context, const YAML::Node& node,
-                      const std::filesystem::path& base, Scenario& scenario) {
+void read_pedestrians(YamlContext& context, const YAML::Node& node, Scenario& scenario) {
   MapReader map(context, node, "pedestrians");
   std::vector<sim::ScriptedPedestrian> scripted;
   for_each_item(context, map.get("scripted"), map.path_of("scripted"),
@@ -145,12 +144,12 @@ void read_pedestrians(YamlContext& context, const YAML::Node& node,
   std::vector<sim::TrackPedestrian> tracks;
   for_each_item(context, map.get("tracks"), map.path_of("tracks"),
                 [&](const YAML::Node& item, const std::string& path, std::size_t) {
-                  TrackSource source = read_track_source(context, item, path, base);
+                  TrackSource source = read_track_source(context, item, path);
                   std::vector<sim::TrackPedestrian> loaded;
                   try {
                     loaded = read_tracks(source.file, source.settings);
                   } catch (const Error& e) {
-                    context.fail_at(item["file"].Mark(),
+                    context.fail_at(item["file"],
                                     path + ".file = " + describe(item["file"]) + ": " + e.what());
                   }
                   source.num_pedestrians = static_cast<int>(loaded.size());

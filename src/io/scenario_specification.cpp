@@ -4,8 +4,7 @@
 
 namespace cbfstl::io::internal {
 
-void read_specification(YamlContext& context, const YAML::Node& node,
-                        const std::filesystem::path& base, Scenario& scenario) {
+void read_specification(YamlContext& context, const YAML::Node& node, Scenario& scenario) {
   MapReader map(context, node, "specification");
   const YAML::Node text = map.get("text");
   const YAML::Node file = map.get("file");
@@ -16,11 +15,11 @@ void read_specification(YamlContext& context, const YAML::Node& node,
   try {
     scenario.barrier.validate();
   } catch (const Error& e) {
-    context.rethrow(e, "specification.barrier", map.mark());
+    context.rethrow(e, "specification.barrier", map.position());
   }
   SpecificationSpec& spec = scenario.specification;
   if (text.IsDefined() && file.IsDefined()) {
-    context.fail_at(map.mark(), "specification: give either text or file, not both");
+    context.fail_at(map.position(), "specification: give either text or file, not both");
   }
   std::string source_name = "spec";
   const YAML::Node& at = text.IsDefined() ? text : file;
@@ -29,11 +28,12 @@ void read_specification(YamlContext& context, const YAML::Node& node,
     spec.text = read_string(context, text, "specification.text");
   } else if (file.IsDefined()) {
     spec.origin = SpecificationOrigin::kFile;
-    spec.file = resolve(base, read_string(context, file, "specification.file"));
+    spec.file =
+        resolve(context.directory_of(file), read_string(context, file, "specification.file"));
     try {
       spec.text = read_regular_file(spec.file, "specification file");
     } catch (const Error& e) {
-      context.fail_at(file.Mark(),
+      context.fail_at(file,
                       std::string("specification.file = ") + describe(file) + ": " + e.what());
     }
     source_name = spec.file.string();
@@ -44,7 +44,7 @@ void read_specification(YamlContext& context, const YAML::Node& node,
     spec.parsed = stl::parse_specification(spec.text, scenario.vocabulary, source_name);
   } catch (const Error& e) {
     const std::string field = text.IsDefined() ? "specification.text: " : "specification.file: ";
-    context.fail_at(at.Mark(), field + e.what());
+    context.fail_at(at, field + e.what());
   }
 }
 

@@ -14,7 +14,7 @@ void for_each_named(YamlContext& context, const YAML::Node& node, const std::str
   for (auto it = node.begin(); it != node.end(); ++it) {
     if (!it->first.IsScalar()) context.fail(it->first, path, "names must be strings");
     const std::string entry_path = join_path(path, it->first.Scalar());
-    context.record(entry_path, it->first.Mark());
+    context.record(entry_path, it->first);
     fn(it->first, it->second, entry_path);
   }
 }
@@ -51,7 +51,7 @@ void read_world(YamlContext& context, const YAML::Node& node, Scenario& scenario
     try {
       add();
     } catch (const Error& e) {
-      context.rethrow(e, path, at.Mark());
+      context.rethrow(e, path, at);
     }
   };
   for_each_item(context, map.get("walls"), map.path_of("walls"),
@@ -76,7 +76,7 @@ void read_world(YamlContext& context, const YAML::Node& node, Scenario& scenario
                   } catch (const Error& e) {
                     const std::string message = e.what();
                     const std::string own = "polygons[0]";
-                    context.fail_at(item.Mark(),
+                    context.fail_at(item,
                                     path + (message.starts_with(own) ? message.substr(own.size())
                                                                      : ": " + message));
                   }

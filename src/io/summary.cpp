@@ -85,6 +85,8 @@ RunSummary summarize_run(const SummaryInput& input, std::span<const sim::TraceRe
   s.speed_cap_mps = input.speed_cap_mps;
   s.guiding_from_s = input.guiding_from_s;
   s.guiding_to_s = input.guiding_to_s;
+  s.guiding_phase = input.guiding_phase;
+  s.view_required = input.view_required;
   s.metrics = metrics;
 
   const stl::Trace columns = to_stl_trace(trace, task_names, input.columns);
@@ -125,10 +127,16 @@ RunSummary summarize_run(const SummaryInput& input, std::span<const sim::TraceRe
   return s;
 }
 
+bool view_lost(const RunSummary& s) noexcept {
+  // NaN (no step in the phase) compares false: an empty phase loses nothing.
+  return s.view_required && s.metrics.in_view_ratio < 1.0;
+}
+
 bool passed(const RunSummary& s) noexcept {
   const sim::Metrics& m = s.metrics;
   return s.satisfied && m.collision_steps == 0 &&
-         m.max_planar_speed <= s.speed_cap_mps * (1.0 + kSpeedCapTolerance) && m.failed_steps == 0;
+         m.max_planar_speed <= s.speed_cap_mps * (1.0 + kSpeedCapTolerance) &&
+         m.failed_steps == 0 && !view_lost(s);
 }
 
 std::string summary_json(const RunSummary& s) {
@@ -183,6 +191,8 @@ std::string summary_json(const RunSummary& s) {
   fov["in_view_ratio"] = number(m.in_view_ratio);
   fov["from_s"] = number(s.guiding_from_s);
   fov["to_s"] = number(s.guiding_to_s);
+  fov["phase"] = s.guiding_phase;
+  fov["required"] = s.view_required;
   j["fov"] = std::move(fov);
 
   Json controller;
@@ -214,6 +224,7 @@ std::string summary_text(const RunSummary& s) {
     failures.emplace_back("speed over the cap");
   }
   if (m.failed_steps > 0) failures.push_back(std::to_string(m.failed_steps) + " failed steps");
+  if (view_lost(s)) failures.emplace_back("user out of view while guiding");
 
   std::string text = "scenario " + s.scenario + " (seed " + std::to_string(s.seed) + "): ";
   if (failures.empty()) {
@@ -252,7 +263,8 @@ std::string summary_text(const RunSummary& s) {
   text += std::isnan(m.in_view_ratio) ? std::string("(no step)")
                                       : short_number(100.0 * m.in_view_ratio) + "%";
   text += " of the guiding phase [" + short_number(s.guiding_from_s) + ", " +
-          short_number(s.guiding_to_s) + "] s\n";
+          short_number(s.guiding_to_s) + "] s (" + s.guiding_phase + ")" +
+          (s.view_required ? "" : ", FOV constraint off") + "\n";
   text += "  controller: " + std::to_string(m.steps) + " steps, " +
           std::to_string(m.relaxed_steps) + " relaxed, " + std::to_string(m.infeasible_steps) +
           " infeasible, " + std::to_string(m.failed_steps) + " failed";

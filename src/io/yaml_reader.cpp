@@ -9,13 +9,23 @@
 #include <set>
 
 #include "cbfstl/io/scenario.hpp"
-#include "sim/suggest.hpp"
+#include "stl/suggest.hpp"
 
 namespace cbfstl::io::internal {
 
 // Whole-string number parse (std::from_chars, so no locale and no trailing garbage); a
 // leading '+' is accepted.
 bool parse_double(std::string_view text, double& value) {
+  if (text.starts_with('+')) {
+    text.remove_prefix(1);
+    if (text.starts_with('-')) return false;
+  }
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  return !text.empty() && ec == std::errc() && ptr == end;
+}
+
+bool parse_integer(std::string_view text, long long& value) {
   if (text.starts_with('+')) {
     text.remove_prefix(1);
     if (text.starts_with('-')) return false;
@@ -42,16 +52,6 @@ constexpr std::size_t kMaxShownValue = 40;  // longer values are shortened in me
 // A value a human typed as a number: a plain (unquoted) scalar.
 bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
 
-bool parse_integer(std::string_view text, long long& value) {
-  if (text.starts_with('+')) {
-    text.remove_prefix(1);
-    if (text.starts_with('-')) return false;
-  }
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  return !text.empty() && ec == std::errc() && ptr == end;
-}
-
 std::vector<std::string> split_path(std::string_view path) {
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -70,45 +70,97 @@ bool is_path_char(char c) {
          c == ']';
 }
 
-// The map's position: its own mark, else the first key's.
-YAML::Mark map_mark(const YAML::Node& node) {
-  if (!node.IsDefined()) return YAML::Mark::null_mark();
-  YAML::Mark mark = node.Mark();
-  if (mark.line < 0 && node.IsMap() && node.begin() != node.end())
-    mark = node.begin()->first.Mark();
-  return mark;
+// The node standing for a map's position: the map, else (a map merged from several files has
+// no position) its first key.
+YAML::Node position_node(const YAML::Node& node) {
+  if (node.IsDefined() && node.Mark().line < 0 && node.IsMap() && node.begin() != node.end()) {
+    return node.begin()->first;
+  }
+  return node;
 }
+
+std::string where_in(const std::string& file_name, const YAML::Mark& mark) {
+  if (mark.line < 0) return file_name;
+  return file_name + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+// Whether `root`'s tree holds `node` (by identity). Aliases may share subtrees, so the walk
+// is bounded by `budget` visits: a pathological document is attributed to no file rather than
+// searched forever.
+bool holds(const YAML::Node& root, const YAML::Node& node, long& budget) {
+  if (--budget < 0 || !root.IsDefined()) return false;
+  if (root.is(node)) return true;
+  if (root.IsSequence()) {
+    for (const YAML::Node& item : root) {
+      if (holds(item, node, budget)) return true;
+    }
+  } else if (root.IsMap()) {
+    for (const auto& entry : root) {
+      if (holds(entry.first, node, budget) || holds(entry.second, node, budget)) return true;
+    }
+  }
+  return false;
+}
+
+/// Nodes visited at most when attributing one node to a document.
+constexpr long kOwnerSearchBudget = 1'000'000;
 
 }  // namespace
 
-std::string YamlContext::where(const YAML::Mark& mark) const {
-  if (mark.line < 0) return file_name_;
-  return file_name_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+void YamlContext::add_document(std::string file_name, std::filesystem::path directory,
+                               const YAML::Node& root) {
+  documents_.push_back({std::move(file_name), std::move(directory), root});
+}
+
+const YamlContext::Document* YamlContext::owner(const YAML::Node& node) const {
+  if (!node.IsDefined()) return nullptr;
+  for (const Document& document : documents_) {
+    long budget = kOwnerSearchBudget;
+    if (holds(document.root, node, budget)) return &document;
+  }
+  return nullptr;
+}
+
+std::string YamlContext::where(const YAML::Node& node) const {
+  const YAML::Node at = position_node(node);
+  if (!at.IsDefined()) return file_name_;
+  const Document* document = owner(at);
+  return where_in(document != nullptr ? document->file_name : file_name_, at.Mark());
+}
+
+std::filesystem::path YamlContext::directory_of(const YAML::Node& node) const {
+  const Document* document = owner(node);
+  if (document != nullptr) return document->directory;
+  return documents_.empty() ? std::filesystem::path() : documents_.front().directory;
 }
 
 void YamlContext::fail(const YAML::Node& node, const std::string& path,
                        const std::string& message) const {
-  const YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
-  throw Error(where(mark) + ": " + path + " = " + describe(node) + ": " + message);
+  throw Error(where(node) + ": " + path + " = " + describe(node) + ": " + message);
 }
 
-void YamlContext::fail_at(const YAML::Mark& mark, const std::string& text) const {
-  throw Error(where(mark) + ": " + text);
+void YamlContext::fail_at(const YAML::Node& node, const std::string& text) const {
+  throw Error(where(node) + ": " + text);
 }
 
-void YamlContext::record(const std::string& path, const YAML::Mark& mark) {
-  marks_.emplace_back(path, mark);
+void YamlContext::fail_in(const std::string& file_name, const YAML::Mark& mark,
+                          const std::string& text) {
+  throw Error(where_in(file_name, mark) + ": " + text);
+}
+
+void YamlContext::record(const std::string& path, const YAML::Node& node) {
+  values_.emplace_back(path, node);
 }
 
 void YamlContext::rethrow(const Error& error, const std::string& section,
-                          const YAML::Mark& fallback) const {
+                          const YAML::Node& fallback) const {
   std::string message = error.what();
   std::size_t length = 0;
   while (length < message.size() && is_path_char(message[length])) ++length;
   const std::vector<std::string> named = split_path(std::string_view(message).substr(0, length));
-  const std::pair<std::string, YAML::Mark>* best = nullptr;
+  const std::pair<std::string, YAML::Node>* best = nullptr;
   std::size_t best_common = 0;
-  for (const auto& entry : marks_) {
+  for (const auto& entry : values_) {
     const std::string& path = entry.first;
     if (!section.empty() && path != section && !path.starts_with(section + ".")) continue;
     const std::vector<std::string> recorded = split_path(path);
@@ -261,13 +313,13 @@ void for_each_item(
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node item = node[i];
     const std::string item_path = path + "[" + std::to_string(i) + "]";
-    context.record(item_path, item.Mark());
+    context.record(item_path, item);
     fn(item, item_path, i);
   }
 }
 
 MapReader::MapReader(YamlContext& context, const YAML::Node& node, std::string path)
-    : context_(context), node_(node), path_(std::move(path)), mark_(map_mark(node)) {
+    : context_(context), node_(node), path_(std::move(path)), position_(position_node(node)) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
     context_.fail(node_, path_.empty() ? "document" : path_, "expected a map of keys");
   }
@@ -278,7 +330,7 @@ YAML::Node MapReader::get(std::string_view key) {
   if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     if (it->first.IsScalar() && it->first.Scalar() == key) {
-      context_.record(path_of(key), it->second.Mark());
+      context_.record(path_of(key), it->second);
       return it->second;
     }
   }
@@ -335,10 +387,10 @@ void MapReader::finish() const {
     }
     const std::string& name = key.Scalar();
     if (!seen.insert(name).second) {
-      context_.fail_at(key.Mark(), path_of(name) + ": duplicate key");
+      context_.fail_at(key, path_of(name) + ": duplicate key");
     }
     if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
-    const std::string nearest = sim::internal::nearest_name(name, known_);
+    const std::string nearest = stl::internal::nearest_name(name, known_);
     std::string hint;
     if (!nearest.empty()) {
       hint = " (did you mean '" + nearest + "'?)";
@@ -347,13 +399,13 @@ void MapReader::finish() const {
       for (const std::string& k : known_) hint += " " + k;
       hint += ")";
     }
-    context_.fail_at(key.Mark(), path_of(describe(key)) + ": unknown key" + hint);
+    context_.fail_at(key, path_of(describe(key)) + ": unknown key" + hint);
   }
 }
 
 void MapReader::fail_choice(const YAML::Node& node, const std::string& path,
                             const std::vector<std::string>& names) const {
-  const std::string nearest = sim::internal::nearest_name(describe(node), names);
+  const std::string nearest = stl::internal::nearest_name(describe(node), names);
   std::string message = "expected one of";
   for (std::size_t i = 0; i < names.size(); ++i) message += (i == 0 ? " " : ", ") + names[i];
   if (!nearest.empty()) message += " (did you mean '" + nearest + "'?)";

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -20,36 +21,60 @@
 
 namespace cbfstl::io::internal {
 
-/// The document being read: its name for messages and the position of every value read,
-/// so that a settings struct's validate() message can be traced back to its line.
+/// The documents being read (a scenario file and the files it extends) and the position of
+/// every value read, so that an error, including a settings struct's validate() message
+/// traced back to its value, names the file, line and column the value was written at.
+/// Values are attributed to files by node identity: the merged tree of an `extends` chain
+/// shares its nodes with the documents they were parsed from.
 class YamlContext {
  public:
+  /// `file_name` names positions no document claims (e.g. a whole merged map).
   explicit YamlContext(std::string file_name) : file_name_(std::move(file_name)) {}
 
-  /// `FILE:LINE:COL` (1-based), or `FILE` for a node without a position.
-  [[nodiscard]] std::string where(const YAML::Mark& mark) const;
+  /// A parsed document: its name for messages and the directory its relative paths are
+  /// relative to.
+  void add_document(std::string file_name, std::filesystem::path directory, const YAML::Node& root);
+
+  /// `FILE:LINE:COL` (1-based) of the node, or `FILE` for a node without a position.
+  [[nodiscard]] std::string where(const YAML::Node& node) const;
+  /// The directory of the document that wrote the node (the first document's if none did).
+  [[nodiscard]] std::filesystem::path directory_of(const YAML::Node& node) const;
   /// Throws `FILE:LINE:COL: PATH = VALUE: message` at `node`.
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
                          const std::string& message) const;
-  /// Throws `FILE:LINE:COL: text`.
-  [[noreturn]] void fail_at(const YAML::Mark& mark, const std::string& text) const;
+  /// Throws `FILE:LINE:COL: text` at `node`.
+  [[noreturn]] void fail_at(const YAML::Node& node, const std::string& text) const;
+  /// Throws `FILE:LINE:COL: text` for a position in the document `file_name` (parse errors).
+  [[noreturn]] static void fail_in(const std::string& file_name, const YAML::Mark& mark,
+                                   const std::string& text);
 
   /// Remembers where the value at `path` was written.
-  void record(const std::string& path, const YAML::Mark& mark);
+  void record(const std::string& path, const YAML::Node& node);
   /// Re-throws a setup error from the library (e.g. a settings struct's validate()) at the
   /// position of the value it names: the message's leading field path is matched against the
   /// recorded paths under `section` (most trailing components in common wins) and replaced by
   /// the file's path. Without a match the message is kept and `fallback` is the position.
   [[noreturn]] void rethrow(const Error& error, const std::string& section,
-                            const YAML::Mark& fallback) const;
+                            const YAML::Node& fallback) const;
 
  private:
+  struct Document {
+    std::string file_name;
+    std::filesystem::path directory;
+    YAML::Node root;
+  };
+  // The document holding the node, or null.
+  [[nodiscard]] const Document* owner(const YAML::Node& node) const;
+
   std::string file_name_;
-  std::vector<std::pair<std::string, YAML::Mark>> marks_;
+  std::vector<Document> documents_;
+  std::vector<std::pair<std::string, YAML::Node>> values_;
 };
 
 /// Whole-string number parse without locale or trailing text (a leading '+' is allowed).
 [[nodiscard]] bool parse_double(std::string_view text, double& value);
+/// Whole-string integer parse, like parse_double.
+[[nodiscard]] bool parse_integer(std::string_view text, long long& value);
 /// `text` without leading and trailing white space.
 [[nodiscard]] std::string_view trim(std::string_view text);
 
@@ -101,8 +126,9 @@ class MapReader {
   [[nodiscard]] std::string path_of(std::string_view key) const { return join_path(path_, key); }
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
   [[nodiscard]] YamlContext& context() noexcept { return context_; }
-  /// Position of the map (of its first key when the map has no position of its own).
-  [[nodiscard]] YAML::Mark mark() const { return mark_; }
+  /// The node standing for the map's position: the map, or its first key when the map has
+  /// no position of its own (a map merged from several files).
+  [[nodiscard]] const YAML::Node& position() const { return position_; }
 
   // The settings visitor interface (absent keys keep the struct's value).
   void field(const char* name, double& value);
@@ -144,7 +170,7 @@ class MapReader {
   YamlContext& context_;
   YAML::Node node_;
   std::string path_;
-  YAML::Mark mark_;
+  YAML::Node position_;
   std::vector<std::string> known_;
 };
 

@@ -13,13 +13,15 @@ namespace cbfstl::io::internal {
 
 /// `world:` into scenario.world and scenario.vocabulary.
 void read_world(YamlContext& context, const YAML::Node& node, Scenario& scenario);
-/// `pedestrians:` into scenario.crowd and scenario.track_sources; relative track file paths
-/// resolve against `base`.
-void read_pedestrians(YamlContext& context, const YAML::Node& node,
-                      const std::filesystem::path& base, Scenario& scenario);
-/// `specification:` into scenario.specification, parsed against scenario.vocabulary.
-void read_specification(YamlContext& context, const YAML::Node& node,
-                        const std::filesystem::path& base, Scenario& scenario);
+/// `pedestrians:` into scenario.crowd and scenario.track_sources; a relative track file path
+/// resolves against the directory of the file that wrote it (YamlContext::directory_of).
+void read_pedestrians(YamlContext& context, const YAML::Node& node, Scenario& scenario);
+/// `specification:` into scenario.specification, parsed against scenario.vocabulary; a
+/// relative `file` resolves like a track file's.
+void read_specification(YamlContext& context, const YAML::Node& node, Scenario& scenario);
+/// `metrics:` into scenario.guiding; tasks are named against scenario.specification, so this
+/// runs after read_specification.
+void read_metrics(YamlContext& context, const YAML::Node& node, Scenario& scenario);
 
 /// `base / path` unless path is absolute.
 [[nodiscard]] std::filesystem::path resolve(const std::filesystem::path& base,

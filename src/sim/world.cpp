@@ -6,7 +6,7 @@
 
 #include "cbfstl/error.hpp"
 #include "sim/format.hpp"
-#include "sim/suggest.hpp"
+#include "stl/suggest.hpp"
 
 namespace cbfstl::sim {
 namespace {
@@ -130,7 +130,7 @@ void World::add_region(std::string name, Region region) {
 const Place& World::place(std::string_view name) const {
   const auto it = places_.find(name);
   if (it == places_.end()) {
-    throw Error(internal::unknown_name_message("world.places", name, keys(places_)));
+    throw Error(stl::internal::unknown_name_message("world.places", name, keys(places_)));
   }
   return it->second;
 }
@@ -138,7 +138,7 @@ const Place& World::place(std::string_view name) const {
 const Region& World::region(std::string_view name) const {
   const auto it = regions_.find(name);
   if (it == regions_.end()) {
-    throw Error(internal::unknown_name_message("world.regions", name, keys(regions_)));
+    throw Error(stl::internal::unknown_name_message("world.regions", name, keys(regions_)));
   }
   return it->second;
 }

@@ -2,31 +2,40 @@
 
 #include <algorithm>
 #include <cctype>
+#include <vector>
 
 namespace cbfstl::stl::internal {
 namespace {
 
-// Case-insensitive Levenshtein distance (a case slip is the commonest typo).
+bool same_letter(char a, char b) {
+  return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+}
+
+// Case-insensitive edit distance where swapping two neighbours counts as one edit (the
+// "optimal string alignment" distance): a case slip and a transposition ("widht") are the
+// commonest typos.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  // Three rows of the dynamic programme: d(i-2, .), d(i-1, .), d(i, .).
+  std::vector<std::size_t> before(b.size() + 1), previous(b.size() + 1), row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
     row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
-      const std::size_t next = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
-      diagonal = row[j];
-      row[j] = next;
+      const std::size_t substitution = previous[j - 1] + (same_letter(a[i - 1], b[j - 1]) ? 0 : 1);
+      row[j] = std::min({previous[j] + 1, row[j - 1] + 1, substitution});
+      if (i > 1 && j > 1 && same_letter(a[i - 1], b[j - 2]) && same_letter(a[i - 2], b[j - 1])) {
+        row[j] = std::min(row[j], before[j - 2] + 1);
+      }
     }
+    std::swap(before, previous);
+    std::swap(previous, row);
   }
-  return row[b.size()];
+  return previous[b.size()];
 }
 
 }  // namespace
 
-std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates) {
+std::string nearest_name(std::string_view name, std::span<const std::string> candidates) {
   // Accept up to a third of the longer name, at least one edit: "Hom" -> "Home",
   // "robto.x" -> "robot.x", but not "x" -> "y".
   std::string best;
@@ -35,7 +44,8 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
     if (candidate == name) continue;
     const std::size_t d = edit_distance(name, candidate);
     const std::size_t limit = std::max<std::size_t>(1, std::max(name.size(), candidate.size()) / 3);
-    if (d > limit) continue;
+    // A one-letter name is never a typo of another one-letter name: that is a different name.
+    if (d > limit || d >= std::max(name.size(), candidate.size())) continue;
     if (best.empty() || d < best_distance) {
       best = candidate;
       best_distance = d;
@@ -44,9 +54,20 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
   return best;
 }
 
-std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates) {
+std::string did_you_mean(std::string_view name, std::span<const std::string> candidates) {
   const std::string best = nearest_name(name, candidates);
   return best.empty() ? std::string() : "; did you mean '" + best + "'?";
+}
+
+std::string unknown_name_message(std::string_view what, std::string_view name,
+                                 std::span<const std::string> candidates) {
+  std::string message = std::string(what) + ": unknown name '" + std::string(name) + "'";
+  if (candidates.empty()) return message + " (none defined)";
+  const std::string nearest = nearest_name(name, candidates);
+  if (!nearest.empty()) return message + " (did you mean '" + nearest + "'?)";
+  message += " (known:";
+  for (const std::string& candidate : candidates) message += " '" + candidate + "'";
+  return message + ")";
 }
 
 }  // namespace cbfstl::stl::internal

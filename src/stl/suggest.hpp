@@ -1,19 +1,28 @@
 #pragma once
-// "Did you mean" suggestions for misspelled names.
+/// \file
+/// "Did you mean" suggestions for misspelled names in setup errors: specification signals and
+/// operators (stl), places and regions (sim), scenario keys (io). One rule everywhere, so a
+/// typo gets the same help whatever it names.
 
+#include <span>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace cbfstl::stl::internal {
 
-/// The candidate closest to `name` by edit distance if it is close enough to be a plausible
-/// misspelling, else empty.
+/// The candidate closest to `name` by case-insensitive edit distance if it is close enough to
+/// be a plausible misspelling (at most a third of the longer name's letters, at least one
+/// edit), else empty. An exact match is not a suggestion.
 [[nodiscard]] std::string nearest_name(std::string_view name,
-                                       const std::vector<std::string>& candidates);
+                                       std::span<const std::string> candidates);
 
 /// "; did you mean 'X'?" or "".
 [[nodiscard]] std::string did_you_mean(std::string_view name,
-                                       const std::vector<std::string>& candidates);
+                                       std::span<const std::string> candidates);
+
+/// `<what>: unknown name '<name>' (did you mean '<nearest>'?)`; without a close candidate it
+/// lists the known names `(known: 'A' 'B')`, without any `(none defined)`.
+[[nodiscard]] std::string unknown_name_message(std::string_view what, std::string_view name,
+                                               std::span<const std::string> candidates);
 
 }  // namespace cbfstl::stl::internal

@@ -1,29 +1,15 @@
-// Proves the control step allocates nothing: global operator new is counted across 10,000
-// steps after a warm-up, with obstacles, people, the user, the FOV rows and an STL barrier.
+// Proves the control step allocates nothing: global operator new is counted (the counting
+// allocator of tests/support/counting/) across 10,000 steps after a warm-up, with obstacles,
+// people, the user, the FOV rows and an STL barrier.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/model/omni3.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+using cbfstl::testing::AllocationCounter;
 
 namespace cbfstl {
 namespace {
@@ -63,16 +49,19 @@ TEST(ControlAllocation, StepAllocatesNothingAfterWarmUp) {
     }
   };
   run(100);  // warm-up
-  const long before = g_allocations.load();
-  run(10000);
-  const long after = g_allocations.load();
-  EXPECT_EQ(after - before, 0) << "operator new called during control steps";
+  long allocations = -1;
+  {
+    const AllocationCounter counter;
+    run(10000);
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0) << "operator new called during control steps";
   EXPECT_TRUE(result.input.allFinite());
 
   // The counter itself works (a test that cannot fail proves nothing).
-  auto* probe = new std::vector<int>(8);
-  EXPECT_GT(g_allocations.load(), after);
-  delete probe;
+  const AllocationCounter counter;
+  cbfstl::testing::allocate_and_free_probe();
+  EXPECT_EQ(counter.count(), 1);
 }
 
 }  // namespace

@@ -4,12 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "cbfstl/cbf/field_of_view.hpp"
 #include "cbfstl/cbf/obstacles.hpp"
 #include "cbfstl/cbf/people.hpp"
@@ -18,77 +16,14 @@
 #include "cbfstl/model/omni3.hpp"
 #include "cbfstl/model/single_integrator.hpp"
 
-namespace {
-
-std::atomic<bool> g_counting{false};
-std::atomic<int> g_allocations{0};
-
-void* counted_allocation(std::size_t size) {
-  if (g_counting.load()) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-
-void* counted_aligned_allocation(std::size_t size, std::align_val_t align) {
-  if (g_counting.load()) g_allocations.fetch_add(1);
-  const auto a = static_cast<std::size_t>(align);
-  // aligned_alloc needs a size that is a multiple of the alignment.
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-
-// Counts allocations in its lifetime.
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~AllocationCounter() { g_counting = false; }
-  AllocationCounter(const AllocationCounter&) = delete;
-  AllocationCounter& operator=(const AllocationCounter&) = delete;
-  [[nodiscard]] int count() const { return g_allocations.load(); }
-};
-
-}  // namespace
-
-void* operator new(std::size_t size) { return counted_allocation(size); }
-void* operator new[](std::size_t size) { return counted_allocation(size); }
-void* operator new(std::size_t size, std::align_val_t align) {
-  return counted_aligned_allocation(size, align);
-}
-void* operator new[](std::size_t size, std::align_val_t align) {
-  return counted_aligned_allocation(size, align);
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return counted_allocation(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return counted_allocation(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+using cbfstl::testing::AllocationCounter;
 
 namespace cbfstl::cbf {
 namespace {
 
 TEST(NoAllocation, CounterSeesAllocations) {
   // The counter itself works, so a zero below means something.
-  int count = 0;
+  long count = 0;
   {
     const AllocationCounter counter;
     std::vector<int> v(10);
@@ -129,7 +64,7 @@ TEST(NoAllocation, TermWritesAndModelsAllocateNothing) {
   double sink = 0.0;
   int rows = 0;
 
-  int count = 0;
+  long count = 0;
   {
     const AllocationCounter counter;
     for (int step = 0; step < 200; ++step) {

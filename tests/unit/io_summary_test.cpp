@@ -164,6 +164,8 @@ TEST_F(IoSummary, SummaryJsonHasEveryKeyInAFixedOrder) {
   EXPECT_EQ(j["fov"]["in_view_ratio"], 0.75);
   EXPECT_EQ(j["fov"]["from_s"], 1.0);
   EXPECT_TRUE(j["fov"]["to_s"].is_null());
+  EXPECT_EQ(j["fov"]["phase"], "detection .. end");
+  EXPECT_EQ(j["fov"]["required"], false);
   EXPECT_EQ(j["controller"]["relaxed_steps"], 2);
   EXPECT_EQ(j["controller"]["infeasible_steps"], 1);
   EXPECT_EQ(j["controller"]["failed_steps"], 0);
@@ -250,6 +252,23 @@ TEST_F(IoSummary, PassedNeedsSatisfactionNoCollisionSpeedWithinTheCapAndNoFailed
   EXPECT_TRUE(passed(s));
 }
 
+TEST_F(IoSummary, WithTheFovConstraintOnTheUserMustStayInViewTheWholeGuidingPhase) {
+  RunSummary s = summary();  // in view 75 % of the phase
+  EXPECT_FALSE(view_lost(s)) << "the constraint is off: the ratio is only measured";
+  EXPECT_TRUE(passed(s));
+  s.view_required = true;
+  EXPECT_TRUE(view_lost(s));
+  EXPECT_FALSE(passed(s));
+  EXPECT_EQ(summary_text(s).substr(0, summary_text(s).find('\n')),
+            "scenario corridor (seed 7): FAILED (user out of view while guiding)");
+  s.metrics.in_view_ratio = 1.0;
+  EXPECT_FALSE(view_lost(s));
+  EXPECT_TRUE(passed(s));
+  s.metrics.in_view_ratio = std::nan("");  // no step in the phase: nothing was lost
+  EXPECT_FALSE(view_lost(s));
+  EXPECT_TRUE(passed(s));
+}
+
 TEST_F(IoSummary, TheTerminalTextGivesTheVerdictAndTheNumbers) {
   EXPECT_EQ(summary_text(summary()),
             "scenario corridor (seed 7): PASSED\n"
@@ -261,7 +280,8 @@ TEST_F(IoSummary, TheTerminalTextGivesTheVerdictAndTheNumbers) {
             "  task late: robustness -0.5 (violated)\n"
             "  safety: min clearance 0.25 m, 0 collision steps\n"
             "  speed: max 0.8 m/s, cap 0.8 m/s\n"
-            "  view: user in view 75% of the guiding phase [1, inf] s\n"
+            "  view: user in view 75% of the guiding phase [1, inf] s (detection .. end), "
+            "FOV constraint off\n"
             "  controller: 4 steps, 2 relaxed, 1 infeasible, 0 failed; step time p50 10 us, "
             "p99 20 us, max 30 us\n");
 

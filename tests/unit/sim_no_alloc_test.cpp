@@ -4,12 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "cbfstl/model/omni3.hpp"
 #include "cbfstl/sim/detection.hpp"
 #include "cbfstl/sim/follower.hpp"
@@ -17,59 +15,15 @@
 #include "cbfstl/sim/runner.hpp"
 #include "support/sim_scenarios.hpp"
 
-namespace {
-
-std::atomic<bool> g_counting{false};
-std::atomic<int> g_count{0};
-
-void* allocate(std::size_t size) {
-  if (g_counting.load()) ++g_count;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-
-void* allocate_aligned(std::size_t size, std::align_val_t alignment) {
-  if (g_counting.load()) ++g_count;
-  const auto a = static_cast<std::size_t>(alignment);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-
-// Counts the allocations made while it lives.
-class Counting {
- public:
-  Counting() {
-    g_count = 0;
-    g_counting = true;
-  }
-  ~Counting() { g_counting = false; }
-  Counting(const Counting&) = delete;
-  Counting& operator=(const Counting&) = delete;
-  [[nodiscard]] int count() const { return g_count.load(); }
-};
-
-}  // namespace
-
-void* operator new(std::size_t size) { return allocate(size); }
-void* operator new[](std::size_t size) { return allocate(size); }
-void* operator new(std::size_t size, std::align_val_t a) { return allocate_aligned(size, a); }
-void* operator new[](std::size_t size, std::align_val_t a) { return allocate_aligned(size, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+using cbfstl::testing::AllocationCounter;
 
 namespace cbfstl::sim {
 namespace {
 
 TEST(SimNoAllocation, CounterSeesAllocations) {
-  Counting counting;
+  const AllocationCounter counting;
   auto* p = new std::vector<double>(5);
-  const int seen = counting.count();
+  const long seen = counting.count();
   delete p;
   EXPECT_GE(seen, 2);  // the vector object and its storage
 }
@@ -98,7 +52,7 @@ TEST(SimNoAllocation, CrowdFillFollowerDetectorIntegrator) {
   model::State x = model::State::Zero();
   int present = 0;
 
-  Counting counting;
+  const AllocationCounter counting;
   for (int k = 0; k < 1000; ++k) {
     const double t = 0.02 * k;
     present += static_cast<int>(crowd.at(t).size());
@@ -119,7 +73,7 @@ TEST(SimNoAllocation, RunnerAllocatesOnlyItsTrace) {
   Runner runner(*s.controller, s.crowd, s.follower, s.detection, s.runner, s.mission.get());
   Trace trace;
   {
-    Counting counting;
+    const AllocationCounter counting;
     trace = runner.run(s.initial);
     EXPECT_EQ(counting.count(), 1);
   }

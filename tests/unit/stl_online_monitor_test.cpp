@@ -1,27 +1,12 @@
-// Online monitor: answer timing by hand, rejected samples, and no allocation per sample in
-// the steady state (operator new is counted in this test executable).
+// Online monitor: answer timing by hand and rejected samples (no allocation per sample:
+// stl_online_monitor_no_alloc_test.cpp).
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <limits>
-#include <new>
 
 #include "cbfstl/stl/online_monitor.hpp"
 #include "cbfstl/stl/parser.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace cbfstl::stl {
 namespace {
@@ -107,26 +92,6 @@ TEST(StlOnlineMonitor, UnknownColumnIsASetupError) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()),
               "unknown signal 'robot.xx': the trace has no such column; did you mean 'robot.x'?");
-  }
-}
-
-TEST(StlOnlineMonitor, SteadyStateAllocatesNothing) {
-  for (const char* spec : {"always[0,10](eventually[0,2](x > 0))", "x until[0.5,3] y > 0",
-                           "historically[0,2] x > 0 and once y > 0", "x since[1,4] y",
-                           "historically (x > -10)", "true since y"}) {
-    OnlineMonitor m(parse_formula(spec), {"x", "y"});
-    double sample[2];
-    const auto feed = [&](int from, int to) {
-      for (int i = from; i < to; ++i) {
-        sample[0] = std::sin(0.37 * i);
-        sample[1] = std::cos(0.11 * i);
-        ASSERT_EQ(m.push(0.01 * i, sample).status, PushStatus::kOk);
-      }
-    };
-    feed(0, 5000);  // buffers reach their final size
-    const long before = g_allocations.load();
-    feed(5000, 20000);
-    EXPECT_EQ(g_allocations.load() - before, 0) << spec;
   }
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cbfstl/control/settings.hpp"
+#include "cbfstl/io/guiding_phase.hpp"
 #include "cbfstl/io/tracks.hpp"
 #include "cbfstl/model/omni3.hpp"
 #include "cbfstl/model/robot_model.hpp"
@@ -109,6 +110,9 @@ struct Scenario {
   stl::BarrierSettings barrier;
 
   sim::RunnerSettings runner;  ///< `sim:` section (period T, duration, seed, ...)
+
+  /// `metrics.guiding`: the interval of the in-view ratio (default: detection to the end).
+  GuidingPhase guiding;
 
   /// The runner's initial conditions (robot pose, user state).
   [[nodiscard]] sim::RunnerInitial initial() const;

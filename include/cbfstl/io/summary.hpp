@@ -42,6 +42,11 @@ struct SummaryInput {
   /// (sim::MetricsSettings::view_from, view_to); reported with the ratio.
   double guiding_from_s = 0.0;
   double guiding_to_s = std::numeric_limits<double>::infinity();
+  /// How the phase was defined (GuidingPhase::describe()), for the report.
+  std::string guiding_phase = "detection .. end";
+  /// The FOV constraint was enforced: then the user must be in view during the whole guiding
+  /// phase for the run to pass (an in-view ratio below 1 fails it; an empty phase does not).
+  bool view_required = false;
   /// The whole specification (not owned; null: the run has none and counts as satisfied).
   const stl::Specification* specification = nullptr;
   std::vector<SummaryTask> tasks;
@@ -88,6 +93,8 @@ struct RunSummary {
   double speed_cap_mps = std::numeric_limits<double>::infinity();  ///< [m/s]
   double guiding_from_s = 0.0;                                     ///< [s]
   double guiding_to_s = std::numeric_limits<double>::infinity();   ///< [s]
+  std::string guiding_phase;                                       ///< its definition
+  bool view_required = false;                                      ///< SummaryInput::view_required
   /// Clearances, collisions, speed, in-view ratio, controller statuses and step times.
   sim::Metrics metrics;
 };
@@ -104,8 +111,13 @@ struct RunSummary {
                                        std::span<const std::string> task_names,
                                        const sim::Metrics& metrics);
 
+/// The user left the view during the guiding phase although the FOV constraint was on:
+/// view_required and an in-view ratio below 1.
+[[nodiscard]] bool view_lost(const RunSummary& summary) noexcept;
+
 /// The run passed: the specification is satisfied, no step collided, the maximum speed is
-/// within the cap (kSpeedCapTolerance) and no step failed (invalid input or solver failure).
+/// within the cap (kSpeedCapTolerance), no step failed (invalid input or solver failure) and
+/// the view was not lost (view_lost).
 [[nodiscard]] bool passed(const RunSummary& summary) noexcept;
 
 /// summary.json: keys in a fixed order, numbers finite or null (null: infinite or undefined),

@@ -1,0 +1,59 @@
+#pragma once
+/// \file
+/// The guiding phase of a run: the interval over which the summary's in-view ratio is taken
+/// (scenario key `metrics.guiding`, docs/scenario.md). Each end is an event of the run: the
+/// user's detection, the end of the run, a time on the specification clock, or the moment a
+/// task of the specification is done (an eventually-task reached, an always-task's window
+/// over). The default is from the detection to the end of the run.
+
+#include <optional>
+#include <span>
+#include <string>
+
+#include "cbfstl/sim/trace.hpp"
+#include "cbfstl/stl/barrier.hpp"
+#include "cbfstl/stl/parser.hpp"
+
+namespace cbfstl::io {
+
+/// One end of the guiding phase.
+struct PhaseBound {
+  enum class Kind {
+    kDetection,  ///< the user's detection (the specification clock's start)
+    kEnd,        ///< the end of the run (open end)
+    kTime,       ///< `time` seconds on the specification clock (after the detection)
+    kTaskDone,   ///< the first record whose entry for the task of `conjunct` is done
+  };
+  Kind kind = Kind::kDetection;
+  double time = 0.0;  ///< kTime: specification clock [s], >= 0
+  int conjunct = -1;  ///< kTaskDone: 0-based index of the top-level conjunct (the task)
+
+  /// Short text for reports: `detection`, `end`, `t_spec = 30 s`, `task 2 done`.
+  [[nodiscard]] std::string describe() const;
+};
+
+struct GuidingPhase {
+  PhaseBound from{PhaseBound::Kind::kDetection};
+  PhaseBound to{PhaseBound::Kind::kEnd};
+  /// `FROM .. TO`, e.g. `task 1 done .. task 2 done`.
+  [[nodiscard]] std::string describe() const;
+};
+
+/// The phase on the trace's time axis [s]. An event that did not happen in the run gives
+/// +inf (a start that never happened: the phase is empty; an end: the phase is open).
+struct PhaseInterval {
+  double from_s = 0.0;
+  double to_s = 0.0;
+};
+
+/// Resolves `phase` on a run's trace. `detection` is detection_time(trace); `spec` and
+/// `barrier` (may be null when the run has no specification) map a conjunct to its task
+/// entries (TaskEntry::name_index is the barrier's task index). Throws cbfstl::Error when a
+/// bound names a task the run does not have.
+[[nodiscard]] PhaseInterval resolve_guiding_phase(const GuidingPhase& phase,
+                                                  std::span<const sim::TraceRecord> trace,
+                                                  std::optional<double> detection,
+                                                  const stl::Specification* spec,
+                                                  const stl::SpecificationBarrier* barrier);
+
+}  // namespace cbfstl::io

@@ -1,0 +1,42 @@
+# report.html: the page's front end (web/src, with uPlot from web/node_modules) is assembled at
+# build time into a generated C++ source; the module fills in a run's data.
+set(_web ${PROJECT_SOURCE_DIR}/web)
+set(_uplot ${_web}/node_modules/uplot/dist)
+if(NOT EXISTS ${_uplot}/uPlot.iife.min.js OR NOT EXISTS ${_uplot}/uPlot.min.css)
+  message(FATAL_ERROR
+    "report: ${_web}/node_modules is missing or incomplete (the report's charting library, "
+    "uPlot, comes from npm, pinned by web/package-lock.json). Run scripts/install-deps.sh "
+    "(it runs `npm ci --prefix web`), then configure again.")
+endif()
+
+# Order matters: each script uses only what the ones before it define.
+set(_styles ${_uplot}/uPlot.min.css ${_web}/src/report.css)
+set(_libraries ${_uplot}/uPlot.iife.min.js)
+set(_scripts
+  ${_web}/src/format.js
+  ${_web}/src/run_data.js
+  ${_web}/src/playback.js
+  ${_web}/src/scene_view.js
+  ${_web}/src/scene_hover.js
+  ${_web}/src/summary_table.js
+  ${_web}/src/event_list.js
+  ${_web}/src/chart_overlays.js
+  ${_web}/src/charts.js
+  ${_web}/src/main.js)
+set(_template ${_web}/src/report.html)
+set(_generated ${CMAKE_CURRENT_BINARY_DIR}/report_template.cpp)
+string(REPLACE ";" "|" _styles_arg "${_styles}")
+string(REPLACE ";" "|" _scripts_arg "${_scripts}")
+string(REPLACE ";" "|" _libraries_arg "${_libraries}")
+add_custom_command(
+  OUTPUT ${_generated}
+  COMMAND ${CMAKE_COMMAND} -DTEMPLATE=${_template} -DSTYLES=${_styles_arg}
+          -DLIBRARIES=${_libraries_arg} -DSCRIPTS=${_scripts_arg} -DOUT=${_generated}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_template.cmake
+  DEPENDS ${_template} ${_styles} ${_libraries} ${_scripts} ${CMAKE_CURRENT_SOURCE_DIR}/embed_template.cmake
+  COMMENT "Embedding the report page (web/src + uPlot)"
+  VERBATIM)
+
+cbfstl_add_module(report
+  SOURCES report.cpp report_data.cpp run_files.cpp ${_generated}
+  DEPS cbfstl::io)

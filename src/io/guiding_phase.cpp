@@ -87,6 +87,9 @@ PhaseInterval resolve_guiding_phase(const GuidingPhase& phase,
   PhaseInterval interval;
   interval.from_s = resolve(phase.from, trace, detection, spec, barrier);
   interval.to_s = resolve(phase.to, trace, detection, spec, barrier);
+  // An open end (the run's end, or an end event that never came) is the last record: the
+  // summary then states the interval the ratio was actually taken over.
+  if (!trace.empty() && interval.to_s > trace.back().time) interval.to_s = trace.back().time;
   // An end before the start (e.g. the end task done first) leaves an empty phase at the start.
   if (interval.to_s < interval.from_s) interval.to_s = interval.from_s;
   return interval;

@@ -68,7 +68,7 @@ TEST(IoGuidingPhase, DefaultsToDetectionUntilTheEnd) {
   const auto trace = trace_with({});
   const PhaseInterval p = resolve_guiding_phase(s.guiding, trace, 0.5, nullptr, nullptr);
   EXPECT_EQ(p.from_s, 0.5);
-  EXPECT_EQ(p.to_s, kInf);
+  EXPECT_EQ(p.to_s, trace.back().time);  // the end of the run
   // Never detected: the phase never starts.
   EXPECT_EQ(resolve_guiding_phase(s.guiding, trace, std::nullopt, nullptr, nullptr).from_s, kInf);
 }
@@ -98,21 +98,31 @@ TEST(IoGuidingPhase, TasksByNumberOrByAUniqueWordResolveToTheirCompletion) {
   EXPECT_DOUBLE_EQ(p.from_s, 2.0);
   EXPECT_DOUBLE_EQ(p.to_s, 6.0);
 
-  // A task never done: the start never comes (empty phase), the end is open.
+  // A task never done: the start never comes (empty phase); as an end it leaves the phase
+  // open until the end of the run.
   const auto never = trace_with(std::vector<int>(4, -1));
   const PhaseInterval q =
       resolve_guiding_phase(s.guiding, never, 0.5, &s.specification.parsed, &barrier);
   EXPECT_EQ(q.from_s, kInf);
   EXPECT_EQ(q.to_s, kInf);
+  const Scenario open = load("metrics: {guiding: {from: detection, to: {task: Far}}}\n");
+  const PhaseInterval r =
+      resolve_guiding_phase(open.guiding, never, 0.5, &open.specification.parsed, &barrier);
+  EXPECT_EQ(r.from_s, 0.5);
+  EXPECT_EQ(r.to_s, never.back().time);
 }
 
 TEST(IoGuidingPhase, TimesAreOnTheSpecificationClock) {
-  const Scenario s = load("metrics: {guiding: {from: {time: 10}, to: {time: 20.5}}}\n");
-  EXPECT_EQ(s.guiding.describe(), "t_spec = 10 s .. t_spec = 20.5 s");
-  const auto trace = trace_with({});
+  const Scenario s = load("metrics: {guiding: {from: {time: 2}, to: {time: 5.5}}}\n");
+  EXPECT_EQ(s.guiding.describe(), "t_spec = 2 s .. t_spec = 5.5 s");
+  const auto trace = trace_with({});  // 0 .. 9.9 s, detected at 0.5 s
   const PhaseInterval p = resolve_guiding_phase(s.guiding, trace, 0.5, nullptr, nullptr);
-  EXPECT_DOUBLE_EQ(p.from_s, 10.5);
-  EXPECT_DOUBLE_EQ(p.to_s, 21.0);
+  EXPECT_DOUBLE_EQ(p.from_s, 2.5);
+  EXPECT_DOUBLE_EQ(p.to_s, 6.0);
+  // A phase cannot outlast the run: an end after the last record is the last record.
+  const Scenario late = load("metrics: {guiding: {from: {time: 2}, to: {time: 20.5}}}\n");
+  EXPECT_EQ(resolve_guiding_phase(late.guiding, trace, 0.5, nullptr, nullptr).to_s,
+            trace.back().time);
 }
 
 TEST(IoGuidingPhase, AnEndBeforeTheStartLeavesAPointPhaseAtTheStart) {

@@ -39,8 +39,9 @@ struct GuidingPhase {
   [[nodiscard]] std::string describe() const;
 };
 
-/// The phase on the trace's time axis [s]. An event that did not happen in the run gives
-/// +inf (a start that never happened: the phase is empty; an end: the phase is open).
+/// The phase on the trace's time axis [s]. A start that never happened gives +inf (the phase
+/// is empty); an open end (the run's end, or an end event that never happened) is the time of
+/// the last record.
 struct PhaseInterval {
   double from_s = 0.0;
   double to_s = 0.0;

@@ -33,6 +33,7 @@ endforeach()
 # linked only into the tests that prove a hot path allocates nothing: those whose name contains
 # `alloc`.
 add_library(cbfstl_test_allocation_counter STATIC support/counting/allocation_counter.cpp)
+target_compile_features(cbfstl_test_allocation_counter PRIVATE cxx_std_20)
 target_link_libraries(cbfstl_test_allocation_counter PRIVATE cbfstl_warnings)
 target_include_directories(cbfstl_test_allocation_counter PUBLIC support/counting)
 

@@ -13,9 +13,12 @@
 
 namespace cbfstl::io::internal {
 
+namespace {
+
 // Whole-string number parse (std::from_chars, so no locale and no trailing garbage); a
 // leading '+' is accepted.
-bool parse_double(std::string_view text, double& value) {
+template <typename Number>
+bool parse_whole(std::string_view text, Number& value) {
   if (text.starts_with('+')) {
     text.remove_prefix(1);
     if (text.starts_with('-')) return false;
@@ -25,15 +28,11 @@ bool parse_double(std::string_view text, double& value) {
   return !text.empty() && ec == std::errc() && ptr == end;
 }
 
-bool parse_integer(std::string_view text, long long& value) {
-  if (text.starts_with('+')) {
-    text.remove_prefix(1);
-    if (text.starts_with('-')) return false;
-  }
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  return !text.empty() && ec == std::errc() && ptr == end;
-}
+}  // namespace
+
+bool parse_double(std::string_view text, double& value) { return parse_whole(text, value); }
+
+bool parse_integer(std::string_view text, long long& value) { return parse_whole(text, value); }
 
 std::string_view trim(std::string_view text) {
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) {

@@ -77,11 +77,18 @@ double text_width(cairo_t* cr, std::string_view text) {
   return extents.x_advance;
 }
 
+namespace {
+
+// The x at which text `width` wide starts so that `x` is its left end, centre or right end.
+double left_edge(double x, double width, Align align) {
+  return align == Align::kLeft ? x : align == Align::kCentre ? x - 0.5 * width : x - width;
+}
+
+}  // namespace
+
 double text(cairo_t* cr, std::string_view text, double x, double y, Align align) {
   const double width = text_width(cr, text);
-  const double left = align == Align::kLeft     ? x
-                      : align == Align::kCentre ? x - 0.5 * width
-                                                : x - width;
+  const double left = left_edge(x, width, align);
   const std::string s(text);
   cairo_move_to(cr, left, y);
   cairo_show_text(cr, s.c_str());
@@ -105,10 +112,7 @@ std::string fit_text(cairo_t* cr, std::string_view text, double width) {
 
 void halo_text(cairo_t* cr, std::string_view text, double x, double y, Rgb colour, Rgb halo,
                Align align) {
-  const double width = text_width(cr, text);
-  const double left = align == Align::kLeft     ? x
-                      : align == Align::kCentre ? x - 0.5 * width
-                                                : x - width;
+  const double left = left_edge(x, text_width(cr, text), align);
   const std::string s(text);
   cairo_move_to(cr, left, y);
   cairo_text_path(cr, s.c_str());

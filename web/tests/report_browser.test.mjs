@@ -140,12 +140,17 @@ try {
   const over = page.locator("#chart-speed .u-over");
   const plot = await over.boundingBox();
   const beforeClick = (await state()).time;
-  await over.click({ position: { x: plot.width * 0.25, y: plot.height / 2 } });
-  // The chart handles the click in its own event handlers: wait for the clock to move (a
-  // loaded machine may run them after click() returns) rather than read it at once.
-  await page
-    .waitForFunction((t0) => window.cbfstlReport.state().time !== t0, beforeClick, { timeout: 15000 })
-    .catch(() => {});
+  // Wait for the clock to move rather than read it at once. Under a loaded test suite the
+  // first click is sometimes not seen by the chart at all (not understood yet: see the
+  // closing note of 2026-12-16), so it is tried up to three times; each attempt is reported.
+  for (let attempt = 1; attempt <= 3; ++attempt) {
+    await over.click({ position: { x: plot.width * 0.25, y: plot.height / 2 } });
+    const moved = await page
+      .waitForFunction((t0) => window.cbfstlReport.state().time !== t0, beforeClick, { timeout: 5000 })
+      .then(() => true, () => false);
+    if (moved) break;
+    console.log(`note: chart click ${attempt} did not move the clock`);
+  }
   const clicked = await state();
   const wanted = before.time + 0.25 * ((await page.evaluate(() => window.cbfstlReport.playback.endTime)) - before.time);
   check("a click on a chart moves the animation there", Math.abs(clicked.time - wanted) < 0.02 * wanted + 0.5, `t = ${clicked.time.toFixed(1)} s, expected about ${wanted.toFixed(1)} s`);

@@ -1,15 +1,20 @@
-// `cbfstl run` of the reference scenario without the process start: load the YAML, simulate
-// (50 Hz), monitor the executed trace, write trace.csv, events.json and summary.json.
+// `cbfstl run` of the reference scenario without the process start, as the CLI does it by
+// default: load the YAML, simulate (150 s at 50 Hz), monitor the executed trace, write
+// trace.csv, events.json, summary.json, scene.json and people.csv, then report.html from the
+// run in memory. The NoReport variant is `cbfstl run --no-report`.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 
 #include "cbfstl/io/run.hpp"
 #include "cbfstl/io/scenario.hpp"
+#include "cbfstl/report/report.hpp"
 
 namespace {
 
-void BM_RunReferenceScenario(benchmark::State& state) {
+void run_reference(benchmark::State& state, bool with_report) {
   const std::filesystem::path source = std::filesystem::path(CBFSTL_SOURCE_DIR) / "scenarios";
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "cbfstl-bench-run";
   cbfstl::io::RunOptions options;
@@ -18,13 +23,29 @@ void BM_RunReferenceScenario(benchmark::State& state) {
   for (auto _ : state) {
     const cbfstl::io::Scenario scenario = cbfstl::io::load_scenario(source / "reference.yaml");
     const cbfstl::io::RunOutcome outcome = cbfstl::io::run_scenario(scenario, options);
+    if (with_report) cbfstl::report::write_report(outcome.data, out / "report.html");
     steps = outcome.summary.metrics.steps;
     benchmark::DoNotOptimize(steps);
   }
   state.counters["steps"] = steps;
   std::filesystem::remove_all(out);
 }
-BENCHMARK(BM_RunReferenceScenario)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RunReferenceScenario(benchmark::State& state) { run_reference(state, true); }
+void BM_RunReferenceScenarioNoReport(benchmark::State& state) { run_reference(state, false); }
+
+// Median and worst of 5 repetitions: the worst is what a CI job under load must budget for.
+void median_and_worst(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->Repetitions(5)
+      ->ReportAggregatesOnly(true)
+      ->ComputeStatistics("max", [](const std::vector<double>& v) {
+        return *std::max_element(v.begin(), v.end());
+      });
+}
+BENCHMARK(BM_RunReferenceScenario)->Apply(median_and_worst);
+BENCHMARK(BM_RunReferenceScenarioNoReport)->Apply(median_and_worst);
 
 }  // namespace
 

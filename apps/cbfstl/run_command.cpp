@@ -37,20 +37,20 @@ int run(const RunArguments& args) {
   options.dump_qp = args.dump_qp;
   options.step_time_column = !args.no_step_time;
 
-  const io::RunOutcome outcome = io::run_scenario(scenario, options);
+  io::RunOutcome outcome = io::run_scenario(scenario, options);
   for (const std::string& line : outcome.preflight) {
     fmt::print(stderr, "cbfstl run: pre-flight: {}\n", line);
   }
   fmt::print("{}", io::summary_text(outcome.summary));
   for (const auto& path : outcome.written) fmt::print("wrote {}\n", path.string());
   if (!args.no_report) {
-    // Built from the files just written, exactly as `cbfstl report DIR` would.
+    // From the run in memory: the same page `cbfstl report DIR` builds from the files.
     const std::filesystem::path report_path = options.out_dir / "report.html";
-    report::write_report(options.out_dir, report_path);
+    report::write_report(outcome.data, report_path);
     fmt::print("wrote {}\n", report_path.string());
   }
   if (!args.dump_qp.empty()) fmt::print("wrote {} ({} QPs)\n", args.dump_qp, outcome.qp_lines);
-  write_video_if_requested(options.out_dir, args.video);
+  write_video_if_requested(std::move(outcome.data), options.out_dir, args.video);
   return outcome.passed() ? 0 : 1;
 }
 

@@ -46,14 +46,34 @@ void add_video_options(CLI::App* cmd, VideoArguments& args) {
       ->capture_default_str();
 }
 
-void write_video_if_requested(const std::filesystem::path& run_dir, const VideoArguments& args) {
-  if (args.file.empty()) return;
+namespace {
+
+video::VideoOptions options_of(const VideoArguments& args) {
   video::VideoOptions options;
   options.render.size = video::parse_frame_size(args.size);
   options.fps = args.fps;
-  const video::VideoResult result = video::render_run_video(run_dir, args.file, options);
+  return options;
+}
+
+void print_written(const VideoArguments& args, const video::VideoResult& result) {
   fmt::print("wrote {} ({} frames, {}x{} at {:g} fps, {:.1f} s)\n", args.file, result.frames,
              result.size.width, result.size.height, result.fps, result.duration_s);
+}
+
+}  // namespace
+
+void write_video_if_requested(const std::filesystem::path& run_dir, const VideoArguments& args) {
+  if (args.file.empty()) return;
+  print_written(args, video::render_run_video(run_dir, args.file, options_of(args)));
+}
+
+void write_video_if_requested(io::RunData&& run, const std::filesystem::path& run_dir,
+                              const VideoArguments& args) {
+  if (args.file.empty()) return;
+  const video::VideoOptions options = options_of(args);
+  options.validate();  // before binding the run, as render_run_video does
+  const video::RunFiles files(std::move(run), run_dir);
+  print_written(args, video::render_video(files, args.file, options));
 }
 
 }  // namespace cbfstl::app

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include "cbfstl/io/run_data.hpp"
+
 namespace cbfstl::app {
 
 struct VideoArguments {
@@ -20,5 +22,9 @@ void add_video_options(CLI::App* cmd, VideoArguments& args);
 /// Renders the run in `run_dir` into args.file (nothing if empty) and prints what it wrote.
 /// Throws cbfstl::Error (bad size, ffmpeg missing or failing; the file is then left as it was).
 void write_video_if_requested(const std::filesystem::path& run_dir, const VideoArguments& args);
+
+/// The same for `run`, the outputs just written to `run_dir`, without reading them back.
+void write_video_if_requested(io::RunData&& run, const std::filesystem::path& run_dir,
+                              const VideoArguments& args);
 
 }  // namespace cbfstl::app

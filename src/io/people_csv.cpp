@@ -1,18 +1,15 @@
 #include "cbfstl/io/people_csv.hpp"
 
-#include <charconv>
 #include <ostream>
 
 #include "cbfstl/io/atomic_file.hpp"
+#include "cbfstl/io/trace_csv_writer.hpp"
 
 namespace cbfstl::io {
 namespace {
 
-void append_number(std::string& line, double value) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  line.append(buffer, end);
-}
+// x, y, vx, vy, present: the column group of one pedestrian (people_columns()).
+constexpr std::size_t kFieldsPerPedestrian = 5;
 
 // Where an absent pedestrian is drawn before it has been seen: where it will appear.
 Eigen::Vector2d first_position(const sim::Crowd& crowd, std::size_t index) {
@@ -51,33 +48,37 @@ std::vector<std::string> people_columns(const sim::Crowd& crowd) {
   return columns;
 }
 
-void write_people_csv(std::ostream& out, const sim::Crowd& crowd,
-                      std::span<const sim::TraceRecord> trace) {
-  std::string line = "time";
-  for (const std::string& column : people_columns(crowd)) line.append(",").append(column);
-  line.push_back('\n');
-  out << line;
+stl::Trace people_trace(const sim::Crowd& crowd, std::span<const sim::TraceRecord> trace) {
+  std::vector<std::string> names = people_columns(crowd);
+  std::vector<double> times;
+  times.reserve(trace.size());
+  std::vector<std::vector<double>> columns(names.size());
+  for (auto& column : columns) column.reserve(trace.size());
 
   const auto count = static_cast<std::size_t>(crowd.size());
   std::vector<Eigen::Vector2d> last_seen(count);
   for (std::size_t i = 0; i < count; ++i) last_seen[i] = first_position(crowd, i);
   for (const sim::TraceRecord& record : trace) {
-    line.clear();
-    append_number(line, record.time);
+    times.push_back(record.time);
     for (std::size_t i = 0; i < count; ++i) {
       const sim::PedestrianSample sample = pedestrian_at(crowd, i, record.time);
       if (sample.present) last_seen[i] = sample.person.position;
       const Eigen::Vector2d velocity =
           sample.present ? sample.person.velocity : Eigen::Vector2d::Zero();
-      for (const double value : {last_seen[i].x(), last_seen[i].y(), velocity.x(), velocity.y(),
-                                 sample.present ? 1.0 : 0.0}) {
-        line.push_back(',');
-        append_number(line, value);
-      }
+      std::vector<double>* column = columns.data() + kFieldsPerPedestrian * i;
+      column[0].push_back(last_seen[i].x());
+      column[1].push_back(last_seen[i].y());
+      column[2].push_back(velocity.x());
+      column[3].push_back(velocity.y());
+      column[4].push_back(sample.present ? 1.0 : 0.0);
     }
-    line.push_back('\n');
-    out << line;
   }
+  return stl::Trace(std::move(names), std::move(times), std::move(columns));
+}
+
+void write_people_csv(std::ostream& out, const sim::Crowd& crowd,
+                      std::span<const sim::TraceRecord> trace) {
+  write_trace_csv(out, people_trace(crowd, trace));
 }
 
 void write_people_csv_file(const std::filesystem::path& path, const sim::Crowd& crowd,

@@ -5,6 +5,7 @@
 
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/error.hpp"
+#include "cbfstl/io/atomic_file.hpp"
 #include "cbfstl/io/events.hpp"
 #include "cbfstl/io/people_csv.hpp"
 #include "cbfstl/io/qp_log.hpp"
@@ -154,16 +155,26 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   input.tasks = std::move(tasks);
   input.spec_start = detected;
   input.columns.step_time = options.step_time_column;
-  outcome.summary = summarize_run(input, trace, names, metrics);
+  // The columns of trace.csv, built once: monitored for the summary, written, kept for the
+  // report.
+  RunData& data = outcome.data;
+  data.trace = to_stl_trace(trace, names, input.columns);
+  outcome.summary = summarize_run(input, trace, data.trace, names, metrics);
 
   std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path trace_path = options.out_dir / "trace.csv";
   const std::filesystem::path events_path = options.out_dir / "events.json";
   const std::filesystem::path summary_path = options.out_dir / "summary.json";
-  write_trace_csv_file(trace_path, trace, names, input.columns);
-  write_events_json(
-      events_path, extract_events(trace, names, scenario.world, &scenario.crowd, metrics_settings));
-  write_summary_json(summary_path, outcome.summary);
+  write_trace_csv_file(trace_path, data.trace);
+  // The JSON outputs are kept as parsed from the text written, so they equal what
+  // read_run_data() reads back (numbers, key order, replaced invalid UTF-8).
+  const std::string events_text =
+      events_json(extract_events(trace, names, scenario.world, &scenario.crowd, metrics_settings));
+  write_file_atomically(events_path, events_text);
+  data.events = nlohmann::json::parse(events_text);
+  const std::string summary_text = summary_json(outcome.summary);
+  write_file_atomically(summary_path, summary_text);
+  data.summary = nlohmann::json::parse(summary_text);
   outcome.written = {trace_path, events_path, summary_path};
 
   // The static scene and the pedestrians over time, for the report and the video.
@@ -175,8 +186,11 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
                    .spec_start = detected};
   const std::filesystem::path scene_path = options.out_dir / "scene.json";
   const std::filesystem::path people_path = options.out_dir / "people.csv";
-  write_scene_json(scene_path, scene, trace);
-  write_people_csv_file(people_path, scenario.crowd, trace);
+  const std::string scene_text = scene_json(scene, trace);
+  write_file_atomically(scene_path, scene_text);
+  data.scene = nlohmann::json::parse(scene_text);
+  data.people = people_trace(scenario.crowd, trace);
+  write_trace_csv_file(people_path, data.people);
   outcome.written.insert(outcome.written.end(), {scene_path, people_path});
   return outcome;
 }

@@ -78,6 +78,13 @@ std::optional<double> detection_time(std::span<const sim::TraceRecord> trace) {
 
 RunSummary summarize_run(const SummaryInput& input, std::span<const sim::TraceRecord> trace,
                          std::span<const std::string> task_names, const sim::Metrics& metrics) {
+  return summarize_run(input, trace, to_stl_trace(trace, task_names, input.columns), task_names,
+                       metrics);
+}
+
+RunSummary summarize_run(const SummaryInput& input, std::span<const sim::TraceRecord> trace,
+                         const stl::Trace& columns, std::span<const std::string> task_names,
+                         const sim::Metrics& metrics) {
   RunSummary s;
   s.scenario = input.scenario;
   s.seed = input.seed;
@@ -89,7 +96,6 @@ RunSummary summarize_run(const SummaryInput& input, std::span<const sim::TraceRe
   s.view_required = input.view_required;
   s.metrics = metrics;
 
-  const stl::Trace columns = to_stl_trace(trace, task_names, input.columns);
   std::optional<std::size_t> sample;
   if (input.spec_start) {
     sample = start_sample(columns, *input.spec_start);

@@ -38,5 +38,5 @@ add_custom_command(
   VERBATIM)
 
 cbfstl_add_module(report
-  SOURCES report.cpp report_data.cpp run_files.cpp ${_generated}
+  SOURCES report.cpp report_data.cpp number_text.cpp ${_generated}
   DEPS cbfstl::io)

@@ -1,69 +1,120 @@
 #include "cbfstl/report/report_data.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <ostream>
 #include <span>
+#include <string_view>
 #include <vector>
+
+#include "report/number_text.hpp"
 
 namespace cbfstl::report {
 namespace {
 
 using Column = std::span<const double>;
 
-// How a number is shortened in the report (see report_data.hpp).
-struct Quantum {
-  int decimals = -1;  // fixed decimals; -1: 4 significant digits
+using internal::NumberQuantum;
+// How each kind of number is shortened (see report_data.hpp).
+constexpr NumberQuantum kSignificant = internal::kFourSignificantDigits;
+constexpr NumberQuantum kMillimetre{3};
+constexpr NumberQuantum kCentimetre{2};
+constexpr NumberQuantum kTime{4};
+constexpr NumberQuantum kDecimetre{1};
+
+// Where the data's text goes: a string (report_data_json) or, in chunks, a stream
+// (write_report_data), so a page of megabytes is never held whole in memory.
+//
+// '<' only occurs inside JSON strings, where \u003c means the same: the text can then never
+// close the <script> element it is placed in. Numbers never contain it, so the text usually
+// passes as it is.
+class Sink {
+ public:
+  explicit Sink(std::ostream* stream) : stream_(stream) {
+    if (stream_ != nullptr) text_.reserve(2 * kChunkBytes);
+  }
+  /// The text not yet handed on; append to it.
+  std::string& text() noexcept { return text_; }
+  /// Hands the text on once a chunk has gathered (nothing when writing to a string).
+  void flush_if_full() {
+    if (stream_ != nullptr && text_.size() >= kChunkBytes) flush();
+  }
+  void flush() {
+    if (stream_ == nullptr) return;
+    escape(text_, [this](std::string_view part) {
+      stream_->write(part.data(), static_cast<std::streamsize>(part.size()));
+    });
+    text_.clear();  // keeps its capacity for the next chunk
+  }
+  /// The whole text (string mode).
+  std::string take() {
+    if (text_.find('<') == std::string::npos) return std::move(text_);
+    std::string safe;
+    safe.reserve(text_.size() + 64);
+    escape(text_, [&safe](std::string_view part) { safe.append(part); });
+    return safe;
+  }
+
+ private:
+  static constexpr std::size_t kChunkBytes = std::size_t{1} << 16;
+
+  // Hands `text` on in parts, each '<' replaced by \u003c.
+  template <typename Emit>
+  static void escape(std::string_view text, Emit&& emit) {
+    std::size_t from = 0;
+    for (std::size_t at = text.find('<'); at != std::string_view::npos;
+         from = at + 1, at = text.find('<', from)) {
+      emit(text.substr(from, at - from));
+      emit(std::string_view("\\u003c"));
+    }
+    emit(text.substr(from));
+  }
+
+  std::ostream* stream_;
+  std::string text_;
 };
-constexpr Quantum kSignificant{-1};
-constexpr Quantum kMillimetre{3};
-constexpr Quantum kCentimetre{2};
-constexpr Quantum kTime{4};
-constexpr Quantum kDecimetre{1};
 
-void append_number(std::string& out, double value, Quantum q) {
-  if (!std::isfinite(value)) {
-    out += "null";
-    return;
-  }
-  char buffer[40];
-  char* end = nullptr;
-  // Counts, flags and status codes are exact integers; keep them exact.
-  if (value == std::trunc(value) && std::abs(value) < 1e9) {
-    end = std::to_chars(buffer, buffer + sizeof buffer, static_cast<long long>(value)).ptr;
-  } else if (q.decimals < 0) {
-    end = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 4).ptr;
-  } else {
-    const double scale = std::pow(10.0, q.decimals);
-    const double rounded = std::round(value * scale) / scale;
-    end = std::to_chars(buffer, buffer + sizeof buffer, rounded == 0.0 ? 0.0 : rounded).ptr;
-  }
-  out.append(buffer, end);
+void append_number(std::string& out, double value, NumberQuantum q) {
+  char buffer[internal::kMaxNumberText];
+  out.append(buffer, internal::write_number(buffer, value, q));
 }
 
-void append_string(std::string& out, const std::string& text) {
-  out += nlohmann::json(text).dump();
+void append_key(std::string& out, const std::string& key) {
+  out += nlohmann::json(key).dump();
+  out += ':';
 }
 
-// Appends `"key":[v0,v1,...]` over the given rows of a column.
-void append_array(std::string& out, const std::string& key, std::span<const double> values,
-                  Quantum q) {
-  append_string(out, key);
-  out += ":[";
+// Appends `"key":[v0,v1,...]`.
+void append_array(Sink& sink, const std::string& key, std::span<const double> values,
+                  NumberQuantum q) {
+  std::string& out = sink.text();
+  append_key(out, key);
+  out += '[';
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i > 0) out += ',';
     append_number(out, values[i], q);
   }
   out += ']';
+  sink.flush_if_full();
 }
 
-std::vector<double> pick(Column column, std::span<const std::size_t> rows) {
-  std::vector<double> values;
-  values.reserve(rows.size());
-  for (const std::size_t r : rows) values.push_back(column[r]);
-  return values;
+// Appends `"key":[column[r0],column[r1],...]` over `rows`; a row where `hidden` (if given) is 0
+// is null.
+void append_rows(Sink& sink, const std::string& key, Column column,
+                 std::span<const std::size_t> rows, NumberQuantum q,
+                 std::optional<Column> shown = std::nullopt) {
+  std::string& out = sink.text();
+  append_key(out, key);
+  out += '[';
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i > 0) out += ',';
+    const std::size_t r = rows[i];
+    append_number(out, shown && (*shown)[r] == 0.0 ? std::nan("") : column[r], q);
+  }
+  out += ']';
+  sink.flush_if_full();
 }
 
 std::optional<Column> column_of(const stl::Trace& trace, const std::string& name) {
@@ -107,48 +158,53 @@ std::pair<double, double> finite_range(Column column, std::size_t begin, std::si
   return {lo, hi};
 }
 
-void append_series(std::string& out, const stl::Trace& trace, const ReportLimits& limits) {
+void append_series(Sink& sink, const stl::Trace& trace, const ReportLimits& limits) {
   const std::size_t rows = trace.size();
   const std::vector<std::string> names = chart_columns(trace);
   const std::size_t max_points = std::max<std::size_t>(limits.max_chart_points, 2);
   const bool envelope = rows > max_points;
   // Two points per bucket in envelope mode.
   const std::size_t bucket = envelope ? (rows + max_points / 2 - 1) / (max_points / 2) : 1;
-  std::vector<Column> columns;
-  for (const std::string& name : names) columns.push_back(*column_of(trace, name));
-  std::vector<double> time;
-  std::vector<std::vector<double>> values(names.size());
   const Column times = trace.times();
-  for (std::size_t begin = 0; begin < rows; begin += bucket) {
-    const std::size_t end = std::min(rows, begin + bucket);
-    if (!envelope) {
-      time.push_back(times[begin]);
-      for (std::size_t c = 0; c < names.size(); ++c) {
-        values[c].push_back(columns[c][begin]);
-      }
-      continue;
-    }
-    // The bucket's minimum at its first time, its maximum at its middle time: drawn as a line,
-    // the zig-zag fills the band the signal moved in.
-    const std::size_t middle = std::min(end - 1, begin + bucket / 2);
-    time.push_back(times[begin]);
-    if (middle != begin) time.push_back(times[middle]);
+  sink.text() += "\"series\":{\"rows\":" + std::to_string(rows) +
+                 ",\"envelope\":" + (envelope ? "true" : "false") +
+                 ",\"bucket\":" + std::to_string(bucket) + ",";
+  if (!envelope) {
+    // Every sample as it is: straight from the trace's columns.
+    append_array(sink, "time", times, kTime);
+    sink.text() += ",\"columns\":{";
     for (std::size_t c = 0; c < names.size(); ++c) {
-      const auto [lo, hi] = finite_range(columns[c], begin, end);
-      values[c].push_back(lo);
-      if (middle != begin) values[c].push_back(hi);
+      if (c > 0) sink.text() += ',';
+      append_array(sink, names[c], *column_of(trace, names[c]), kSignificant);
     }
+    sink.text() += "}}";
+    return;
   }
-  out += "\"series\":{\"rows\":" + std::to_string(rows) +
-         ",\"envelope\":" + (envelope ? "true" : "false") +
-         ",\"bucket\":" + std::to_string(bucket) + ",";
-  append_array(out, "time", time, kTime);
-  out += ",\"columns\":{";
+  // The bucket's minimum at its first time, its maximum at its middle time: drawn as a line,
+  // the zig-zag fills the band the signal moved in.
+  const auto middle_of = [&](std::size_t begin) {
+    return std::min(std::min(rows, begin + bucket) - 1, begin + bucket / 2);
+  };
+  std::vector<double> values;
+  values.reserve(2 * (rows / bucket + 1));
+  for (std::size_t begin = 0; begin < rows; begin += bucket) {
+    values.push_back(times[begin]);
+    if (middle_of(begin) != begin) values.push_back(times[middle_of(begin)]);
+  }
+  append_array(sink, "time", values, kTime);
+  sink.text() += ",\"columns\":{";
   for (std::size_t c = 0; c < names.size(); ++c) {
-    if (c > 0) out += ',';
-    append_array(out, names[c], values[c], kSignificant);
+    const Column column = *column_of(trace, names[c]);
+    values.clear();
+    for (std::size_t begin = 0; begin < rows; begin += bucket) {
+      const auto [lo, hi] = finite_range(column, begin, std::min(rows, begin + bucket));
+      values.push_back(lo);
+      if (middle_of(begin) != begin) values.push_back(hi);
+    }
+    if (c > 0) sink.text() += ',';
+    append_array(sink, names[c], values, kSignificant);
   }
-  out += "}}";
+  sink.text() += "}}";
 }
 
 // The user is in view: inside the sector (h1, h2 >= 0) and, with the band, within it.
@@ -172,19 +228,19 @@ std::vector<double> in_view(const stl::Trace& trace, const nlohmann::json& fov,
   return flags;
 }
 
-void append_entity(std::string& out, const stl::Trace& trace, std::span<const std::size_t> rows,
-                   const std::vector<std::pair<std::string, std::string>>& fields, Quantum q) {
-  out += '{';
+void append_entity(Sink& sink, const stl::Trace& trace, std::span<const std::size_t> rows,
+                   const std::vector<std::pair<std::string, std::string>>& fields,
+                   NumberQuantum q) {
+  sink.text() += '{';
   bool first = true;
   for (const auto& [key, column] : fields) {
     const auto values = column_of(trace, column);
     if (!values) continue;
-    if (!first) out += ',';
+    if (!first) sink.text() += ',';
     first = false;
-    append_array(out, key, pick(*values, rows),
-                 key == "theta" || key == "heading" ? kMillimetre : q);
+    append_rows(sink, key, *values, rows, key == "theta" || key == "heading" ? kMillimetre : q);
   }
-  out += '}';
+  sink.text() += '}';
 }
 
 // Rows 0, k, 2k, ... and the last: at most max(2, max_frames) of them, with the smallest k.
@@ -197,23 +253,23 @@ std::vector<std::size_t> frame_rows(std::size_t rows, std::size_t max_frames, st
   return picked;
 }
 
-void append_frames(std::string& out, const RunFiles& files, const ReportLimits& limits) {
-  const stl::Trace& trace = files.trace;
+void append_frames(Sink& sink, const io::RunData& run, const ReportLimits& limits) {
+  const stl::Trace& trace = run.trace;
   std::size_t stride = 1;
   const std::vector<std::size_t> picked = frame_rows(trace.size(), limits.max_frames, stride);
-  out += "\"frames\":{\"rows\":" + std::to_string(trace.size()) +
-         ",\"stride\":" + std::to_string(stride) + ",";
-  append_array(out, "time", pick(trace.times(), picked), kTime);
-  out += ",\"robot\":";
-  append_entity(out, trace, picked,
+  sink.text() += "\"frames\":{\"rows\":" + std::to_string(trace.size()) +
+                 ",\"stride\":" + std::to_string(stride) + ",";
+  append_rows(sink, "time", trace.times(), picked, kTime);
+  sink.text() += ",\"robot\":";
+  append_entity(sink, trace, picked,
                 {{"x", "robot.x"},
                  {"y", "robot.y"},
                  {"theta", "robot.theta"},
                  {"vx", "robot.vx"},
                  {"vy", "robot.vy"}},
                 kMillimetre);
-  out += ",\"user\":";
-  append_entity(out, trace, picked,
+  sink.text() += ",\"user\":";
+  append_entity(sink, trace, picked,
                 {{"x", "user.x"},
                  {"y", "user.y"},
                  {"vx", "user.vx"},
@@ -221,68 +277,65 @@ void append_frames(std::string& out, const RunFiles& files, const ReportLimits& 
                  {"heading", "user.heading"},
                  {"detected", "user.detected"}},
                 kMillimetre);
-  out.pop_back();  // reopen the user object to add the view flag
-  out += ',';
-  append_array(out, "in_view", in_view(trace, files.scene["fov"], picked), kSignificant);
-  out += "}}";
+  sink.text().pop_back();  // reopen the user object to add the view flag
+  sink.text() += ',';
+  append_array(sink, "in_view", in_view(trace, run.scene["fov"], picked), kSignificant);
+  sink.text() += "}}";
 }
 
-void append_crowd(std::string& out, const RunFiles& files, const ReportLimits& limits) {
-  const stl::Trace& people = files.people;
-  const std::size_t count = files.scene["pedestrians"].size();
+void append_crowd(Sink& sink, const io::RunData& run, const ReportLimits& limits) {
+  const stl::Trace& people = run.people;
+  const std::size_t count = run.scene["pedestrians"].size();
   std::size_t stride = 1;
   const std::vector<std::size_t> picked = frame_rows(
       people.size(), limits.max_pedestrian_samples / std::max<std::size_t>(1, count), stride);
-  out += "\"crowd\":{\"stride\":" + std::to_string(stride) + ",";
-  append_array(out, "time", pick(people.times(), picked), kTime);
-  out += ",\"people\":[";
+  sink.text() += "\"crowd\":{\"stride\":" + std::to_string(stride) + ",";
+  append_rows(sink, "time", people.times(), picked, kTime);
+  sink.text() += ",\"people\":[";
   bool first = true;
-  for (const nlohmann::json& pedestrian : files.scene["pedestrians"]) {
+  for (const nlohmann::json& pedestrian : run.scene["pedestrians"]) {
     const std::string name = pedestrian.value("name", "");
     const Column present = *column_of(people, name + ".present");
-    out += first ? "{" : ",{";
+    sink.text() += first ? "{" : ",{";
     first = false;
     // Velocities only draw arrows: 0.1 m/s is plenty and halves their size.
     const char* fields[] = {"x", "y", "vx", "vy"};
     for (std::size_t f = 0; f < 4; ++f) {
-      std::vector<double> values = pick(*column_of(people, name + "." + fields[f]), picked);
+      if (f > 0) sink.text() += ',';
       // An absent pedestrian is not drawn: null.
-      for (std::size_t i = 0; i < picked.size(); ++i) {
-        if (present[picked[i]] == 0.0) values[i] = std::nan("");
-      }
-      if (f > 0) out += ',';
-      append_array(out, fields[f], values, f < 2 ? kCentimetre : kDecimetre);
+      append_rows(sink, fields[f], *column_of(people, name + "." + fields[f]), picked,
+                  f < 2 ? kCentimetre : kDecimetre, present);
     }
-    out += '}';
+    sink.text() += '}';
   }
-  out += "]}";
+  sink.text() += "]}";
+}
+
+void write_data(Sink& sink, const io::RunData& run, const ReportLimits& limits) {
+  std::string& out = sink.text();
+  out.append("{\"format\":\"cbfstl-report-data/1\",\"scene\":").append(run.scene.dump());
+  out.append(",\"summary\":").append(run.summary.dump());
+  out.append(",\"events\":").append(run.events.dump()).append(",");
+  append_series(sink, run.trace, limits);
+  sink.text() += ',';
+  append_frames(sink, run, limits);
+  sink.text() += ',';
+  append_crowd(sink, run, limits);
+  sink.text() += '}';
 }
 
 }  // namespace
 
-std::string report_data_json(const RunFiles& files, const ReportLimits& limits) {
-  std::string out;
-  out.reserve(1 << 20);
-  out += "{\"format\":\"cbfstl-report-data/1\",\"scene\":" + files.scene.dump() +
-         ",\"summary\":" + files.summary.dump() + ",\"events\":" + files.events.dump() + ",";
-  append_series(out, files.trace, limits);
-  out += ',';
-  append_frames(out, files, limits);
-  out += ',';
-  append_crowd(out, files, limits);
-  out += '}';
-  // '<' only occurs inside JSON strings, where \u003c means the same: the text can then never
-  // close the <script> element it is placed in.
-  std::string safe;
-  safe.reserve(out.size());
-  for (const char c : out) {
-    if (c == '<') {
-      safe += "\\u003c";
-    } else {
-      safe += c;
-    }
-  }
-  return safe;
+std::string report_data_json(const io::RunData& run, const ReportLimits& limits) {
+  Sink sink(nullptr);
+  write_data(sink, run, limits);
+  return sink.take();
+}
+
+void write_report_data(std::ostream& out, const io::RunData& run, const ReportLimits& limits) {
+  Sink sink(&out);
+  write_data(sink, run, limits);
+  sink.flush();
 }
 
 }  // namespace cbfstl::report

@@ -1,7 +1,6 @@
 #include "cbfstl/video/run_files.hpp"
 
 #include "cbfstl/error.hpp"
-#include "cbfstl/stl/trace_csv.hpp"
 
 namespace cbfstl::video {
 namespace {
@@ -63,12 +62,13 @@ RunFiles::RunFiles(Scene scene, stl::Trace trace, stl::Trace people, const std::
   }
 }
 
+RunFiles::RunFiles(io::RunData run, const std::filesystem::path& dir)
+    : RunFiles(scene_from_json(run.scene, (dir / "scene.json").string()), std::move(run.trace),
+               std::move(run.people), (dir / "trace.csv").string(), (dir / "people.csv").string()) {
+}
+
 RunFiles load_run_files(const std::filesystem::path& dir) {
-  const std::string trace_path = (dir / "trace.csv").string();
-  const std::string people_path = (dir / "people.csv").string();
-  Scene scene = read_scene_json(dir / "scene.json");
-  return RunFiles(std::move(scene), stl::read_trace_csv(trace_path),
-                  stl::read_trace_csv(people_path), trace_path, people_path);
+  return RunFiles(io::read_run_data(dir, io::RunDataParts::kSceneAndTraces), dir);
 }
 
 }  // namespace cbfstl::video

@@ -184,6 +184,10 @@ Scene parse_scene_json(const std::string& text, const std::string& name) {
   } catch (const Json::parse_error& e) {
     throw Error(name + ": not valid JSON: " + e.what());
   }
+  return scene_from_json(document, name);
+}
+
+Scene scene_from_json(const nlohmann::json& document, const std::string& name) {
   const Node root(&document, "", &name);
   const Node format = root["format"];
   if (format.text() != kFormat) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -169,6 +170,79 @@ TEST(IoTraceCsvWriter, TheMonitorsReaderReadsItBackBitForBit) {
   EXPECT_EQ(file.column(*file.find("spec_clock"))[0], -kInf);
   EXPECT_EQ(file.column(*file.find("step_time_us"))[1], -kInf);
   EXPECT_EQ(file.column(*file.find("task.stay.robustness"))[1], 0.375);
+}
+
+// Any stl::Trace: every number is the text std::to_chars' shortest form gives (integers
+// included, which the writer formats by a quicker path), and reads back bit for bit.
+TEST(IoTraceCsvWriter, AnyTraceIsWrittenInShortestRoundTripText) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-12, 12);
+  std::uniform_int_distribution<int> integer(-200000, 200000);
+  std::vector<double> values = {0.0,   -0.0,   1.0,     -1.0,    99999.0, -99999.0, 100000.0,
+                                1e5,   -1e5,   12000.0, 10000.0, 0.5,     kInf,     -kInf,
+                                1e300, 1e-300, 0.1,     1e15,    1.5e16,  -123456.0};
+  for (int i = 0; i < 6000; ++i) {
+    values.push_back(i % 2 == 0 ? mantissa(rng) * std::pow(10.0, exponent(rng))
+                                : static_cast<double>(integer(rng)));
+  }
+  const std::size_t rows = values.size() / 2;
+  std::vector<double> times(rows);
+  for (std::size_t k = 0; k < rows; ++k) times[k] = 0.02 * static_cast<double>(k);
+  const std::vector<double> a(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rows));
+  const std::vector<double> b(values.begin() + static_cast<std::ptrdiff_t>(rows),
+                              values.begin() + static_cast<std::ptrdiff_t>(2 * rows));
+  const stl::Trace trace({"a", "b"}, times, {a, b});
+  std::ostringstream out;
+  write_trace_csv(out, trace);
+  const std::string text = out.str();
+
+  std::string expected = "time,a,b\n";
+  const auto shortest = [](double x) {
+    char buffer[64];
+    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
+  };
+  for (std::size_t k = 0; k < rows; ++k) {
+    // Built by appending: GCC 12 reports a false -Wrestrict on chained string `+`.
+    expected.append(shortest(times[k])).append(",").append(shortest(a[k]));
+    expected.append(",").append(shortest(b[k])).append("\n");
+  }
+  EXPECT_EQ(text, expected);
+
+  const stl::Trace back = stl::parse_trace_csv(text, "any.csv");
+  ASSERT_EQ(back.size(), rows);
+  for (std::size_t k = 0; k < rows; ++k) {
+    ASSERT_EQ(back.times()[k], times[k]);
+    for (std::size_t c = 0; c < 2; ++c) {
+      const double sent = trace.column(c)[k];
+      ASSERT_EQ(back.column(c)[k], sent) << k;
+      ASSERT_EQ(std::signbit(back.column(c)[k]), std::signbit(sent)) << k;
+    }
+  }
+}
+
+TEST(IoTraceCsvWriter, LongTracesCrossTheWritersChunksIntact) {
+  // 60 columns x 4000 rows is several chunks of the writer; the text must not change at them.
+  const std::size_t rows = 4000;
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;
+  for (int c = 0; c < 60; ++c) {
+    names.emplace_back("c").append(std::to_string(c));
+    columns.emplace_back(rows);
+    for (std::size_t k = 0; k < rows; ++k) {
+      columns.back()[k] = std::sin(0.001 * static_cast<double>(k * 61 + c)) * 1e3;
+    }
+  }
+  std::vector<double> times(rows);
+  for (std::size_t k = 0; k < rows; ++k) times[k] = 0.02 * static_cast<double>(k);
+  const stl::Trace trace(names, times, columns);
+  std::ostringstream out;
+  write_trace_csv(out, trace);
+  const stl::Trace back = stl::parse_trace_csv(out.str(), "long.csv");
+  ASSERT_EQ(back.size(), rows);
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    for (std::size_t k = 0; k < rows; ++k) ASSERT_EQ(back.column(c)[k], columns[c][k]);
+  }
 }
 
 TEST(IoTraceCsvWriter, ASpecificationOverTheNavigationNamesEvaluatesOnTheFile) {

@@ -19,14 +19,14 @@ class ReportData : public ::testing::Test {
   void SetUp() override {
     dir_ = cbfstl::testing::fresh_directory("report_data");
     cbfstl::testing::write_sample_run(cbfstl::testing::sample_run(), dir_);
-    files_ = read_run_files(dir_);
+    files_ = io::read_run_data(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   nlohmann::json data(const ReportLimits& limits = {}) {
     return nlohmann::json::parse(report_data_json(files_, limits));
   }
   std::filesystem::path dir_;
-  RunFiles files_;
+  io::RunData files_;
 };
 
 double min_of(const nlohmann::json& column) {

@@ -14,6 +14,7 @@
 
 #include "cbfstl/sim/pedestrians.hpp"
 #include "cbfstl/sim/trace.hpp"
+#include "cbfstl/stl/trace.hpp"
 
 namespace cbfstl::io {
 
@@ -30,9 +31,15 @@ namespace cbfstl::io {
 /// The column names after `time`: NAME.x, NAME.y, NAME.vx, NAME.vy, NAME.present per name.
 [[nodiscard]] std::vector<std::string> people_columns(const sim::Crowd& crowd);
 
-/// Writes the header and one row per record, at the record's time. An absent pedestrian has
-/// present = 0, velocity 0, and the last position it was seen at in this trace (before it was
-/// first seen: its first position, i.e. its first waypoint or track sample).
+/// The pedestrians at the records' times as an stl::Trace with the columns of people_columns().
+/// An absent pedestrian has present = 0, velocity 0, and the last position it was seen at in
+/// this trace (before it was first seen: its first position, i.e. its first waypoint or track
+/// sample). Throws cbfstl::Error if the records' times are not strictly increasing.
+[[nodiscard]] stl::Trace people_trace(const sim::Crowd& crowd,
+                                      std::span<const sim::TraceRecord> trace);
+
+/// Writes people_trace(crowd, trace) as CSV (io::write_trace_csv): the header and one row per
+/// record, at the record's time.
 void write_people_csv(std::ostream& out, const sim::Crowd& crowd,
                       std::span<const sim::TraceRecord> trace);
 

@@ -2,7 +2,9 @@
 /// \file
 /// One whole run of a scenario: build the robot, controller, crowd and mission from a loaded
 /// scenario, simulate, monitor the executed trace against the specification, and write
-/// trace.csv, events.json and summary.json (each atomically) into the output directory.
+/// trace.csv, events.json, summary.json, scene.json and people.csv (each atomically) into the
+/// output directory. The outcome also holds those outputs in memory (RunData), so that the
+/// report and the video can be made without reading the files back.
 /// `cbfstl run` is a thin shell over run_scenario().
 
 #include <cstdint>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cbfstl/io/run_data.hpp"
 #include "cbfstl/io/scenario.hpp"
 #include "cbfstl/io/summary.hpp"
 #include "cbfstl/sim/trace.hpp"
@@ -34,6 +37,8 @@ struct RunOutcome {
   bool preflight_ok = true;
   std::vector<std::filesystem::path> written;  ///< the files written, in order
   long qp_lines = 0;                           ///< QPs written to dump_qp
+  /// What the files hold, as read_run_data(out_dir) would read it back.
+  RunData data;
   [[nodiscard]] bool passed() const noexcept { return io::passed(summary); }
 };
 

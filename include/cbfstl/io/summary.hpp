@@ -111,6 +111,14 @@ struct RunSummary {
                                        std::span<const std::string> task_names,
                                        const sim::Metrics& metrics);
 
+/// The same with `columns` = to_stl_trace(trace, task_names, input.columns) already made by
+/// the caller (run_scenario() keeps it for the report instead of building it twice).
+[[nodiscard]] RunSummary summarize_run(const SummaryInput& input,
+                                       std::span<const sim::TraceRecord> trace,
+                                       const stl::Trace& columns,
+                                       std::span<const std::string> task_names,
+                                       const sim::Metrics& metrics);
+
 /// The user left the view during the guiding phase although the FOV constraint was on:
 /// view_required and an in-view ratio below 1.
 [[nodiscard]] bool view_lost(const RunSummary& summary) noexcept;

@@ -41,11 +41,13 @@ struct TraceColumnsOptions {
                                                      std::span<const std::string> task_names,
                                                      const TraceColumnsOptions& options = {});
 
-/// Writes the header `time,<trace_columns>` and one row per record, `\n`-terminated lines.
+/// Writes the header `time,<trace_columns>` and one row per record, `\n`-terminated lines:
+/// write_trace_csv(out, to_stl_trace(trace, task_names, options)).
 /// `task_names` are the mission's (sim::Mission::task_names(); TaskEntry::name_index indexes
 /// them); a task without an entry in a record is written as inactive, not done, with gamma and
 /// robustness -inf. Throws cbfstl::Error naming the record for a task index out of range or a
-/// command whose size differs from the first record's.
+/// command whose size differs from the first record's, and if the times are not strictly
+/// increasing.
 void write_trace_csv(std::ostream& out, std::span<const sim::TraceRecord> trace,
                      std::span<const std::string> task_names,
                      const TraceColumnsOptions& options = {});
@@ -55,6 +57,15 @@ void write_trace_csv_file(const std::filesystem::path& path,
                           std::span<const sim::TraceRecord> trace,
                           std::span<const std::string> task_names,
                           const TraceColumnsOptions& options = {});
+
+/// Any trace as CSV: the header `time,<names>`, then one `\n`-terminated row per sample, every
+/// number the shortest text that reads back to the same double (std::to_chars; `inf`, `-inf`;
+/// a NaN, which stl::read_trace_csv rejects, as -inf like trace_value()). Reading the text back
+/// with stl::parse_trace_csv gives `trace` exactly. trace.csv and people.csv are written so.
+void write_trace_csv(std::ostream& out, const stl::Trace& trace);
+
+/// write_trace_csv(out, trace) into `path`, atomically (write_file_atomically).
+void write_trace_csv_file(const std::filesystem::path& path, const stl::Trace& trace);
 
 /// The same columns as an stl::Trace: times = the records' times, one column per name of
 /// trace_columns(), values as written to the CSV (trace_value()). Throws cbfstl::Error as

@@ -17,9 +17,10 @@
 ///   Counts, flags and status codes stay exact. Non-finite values are null.
 
 #include <cstddef>
+#include <iosfwd>
 #include <string>
 
-#include "cbfstl/report/run_files.hpp"
+#include "cbfstl/io/run_data.hpp"
 
 namespace cbfstl::report {
 
@@ -34,6 +35,9 @@ struct ReportLimits {
 
 /// The data object (compact JSON). Every `<` is written as `\u003c`, so the text can be placed
 /// inside an HTML <script> element as it is.
-[[nodiscard]] std::string report_data_json(const RunFiles& files, const ReportLimits& limits = {});
+[[nodiscard]] std::string report_data_json(const io::RunData& run, const ReportLimits& limits = {});
+
+/// The same text written to `out` in chunks as it is made (the page of a long run is megabytes).
+void write_report_data(std::ostream& out, const io::RunData& run, const ReportLimits& limits = {});
 
 }  // namespace cbfstl::report

@@ -1,14 +1,17 @@
 #pragma once
 /// \file
-/// A run directory as the video reads it: scene.json (the static scene), trace.csv (robot,
-/// user, FOV rows, task columns) and people.csv (pedestrians), with every column the renderer
-/// draws looked up once, so that a missing one is reported before any frame is drawn.
+/// A run as the video draws it: the scene (scene.json), trace.csv (robot, user, FOV rows, task
+/// columns) and people.csv (pedestrians), with every column the renderer draws looked up once,
+/// so that a missing one is reported before any frame is drawn. The run comes as io::RunData:
+/// read from a directory by io::read_run_data (load_run_files), or the one `cbfstl run` has
+/// just written (io::RunOutcome::data), so the files are not read back.
 
 #include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "cbfstl/io/run_data.hpp"
 #include "cbfstl/stl/trace.hpp"
 #include "cbfstl/video/scene.hpp"
 
@@ -47,6 +50,9 @@ class RunFiles {
   /// `trace_name` and `people_name` stand for the files in messages.
   RunFiles(Scene scene, stl::Trace trace, stl::Trace people, const std::string& trace_name,
            const std::string& people_name);
+  /// The same for `run`, the outputs of the run directory `dir` (which names the files in
+  /// messages); takes over its traces.
+  RunFiles(io::RunData run, const std::filesystem::path& dir);
   RunFiles(const RunFiles&) = delete;
   RunFiles& operator=(const RunFiles&) = delete;
   RunFiles(RunFiles&&) noexcept = default;  // moving the traces keeps their buffers
@@ -65,7 +71,8 @@ class RunFiles {
   RunSignals signals_;
 };
 
-/// Reads DIR/scene.json, DIR/trace.csv and DIR/people.csv (errors name the file).
+/// Reads DIR/scene.json, DIR/trace.csv and DIR/people.csv (io::read_run_data; errors name the
+/// file).
 [[nodiscard]] RunFiles load_run_files(const std::filesystem::path& dir);
 
 }  // namespace cbfstl::video

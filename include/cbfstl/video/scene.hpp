@@ -6,6 +6,7 @@
 
 #include <array>
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -93,5 +94,8 @@ struct Scene {
 
 /// The same from text; `name` stands for the file in messages.
 [[nodiscard]] Scene parse_scene_json(const std::string& text, const std::string& name);
+
+/// The same from the parsed document (io::RunData::scene).
+[[nodiscard]] Scene scene_from_json(const nlohmann::json& document, const std::string& name);
 
 }  // namespace cbfstl::video

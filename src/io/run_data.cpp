@@ -1,25 +1,30 @@
-#include "cbfstl/report/run_files.hpp"
+#include "cbfstl/io/run_data.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/stl/trace_csv.hpp"
 
-namespace cbfstl::report {
+namespace cbfstl::io {
 namespace {
 
+// The whole file in one read into a string of its size (a stringstream would grow and copy
+// a 5 MB trace several times).
 std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw Error(path.string() + ": cannot open: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path.string() + ": cannot read: " + std::strerror(errno));
-  return std::move(text).str();
+  const std::streamoff size = in.tellg();
+  in.seekg(0);
+  std::string text(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad() || in.gcount() != static_cast<std::streamsize>(text.size())) {
+    throw Error(path.string() + ": cannot read: " + std::strerror(errno));
+  }
+  return text;
 }
 
 std::size_t line_of(const std::string& text, std::size_t byte) {
@@ -91,29 +96,42 @@ void check_people(const stl::Trace& people, const stl::Trace& trace, const nlohm
 
 }  // namespace
 
-RunFiles read_run_files(const std::filesystem::path& dir) {
+void check_run_data(const RunData& data, const std::filesystem::path& dir, RunDataParts parts) {
+  check_scene(data.scene, dir / "scene.json");
+  if (parts == RunDataParts::kAll) {
+    require(data.summary.is_object(), dir / "summary.json", "expected a JSON object");
+    require(data.events.is_array(), dir / "events.json", "expected a JSON array");
+  }
+  check_trace(data.trace, dir / "trace.csv");
+  check_people(data.people, data.trace, data.scene, dir / "people.csv");
+}
+
+RunData read_run_data(const std::filesystem::path& dir, RunDataParts parts) {
   if (!std::filesystem::is_directory(dir)) {
     throw Error(dir.string() +
                 ": not a run directory (expected the directory `cbfstl run --out` "
                 "wrote)");
   }
-  RunFiles files;
+  // Each file is checked as soon as it is read, so the first bad one is the one named.
+  RunData data;
   const auto scene_path = dir / "scene.json";
-  files.scene = read_json(scene_path);
-  check_scene(files.scene, scene_path);
-  const auto summary_path = dir / "summary.json";
-  files.summary = read_json(summary_path);
-  require(files.summary.is_object(), summary_path, "expected a JSON object");
-  const auto events_path = dir / "events.json";
-  files.events = read_json(events_path);
-  require(files.events.is_array(), events_path, "expected a JSON array");
+  data.scene = read_json(scene_path);
+  check_scene(data.scene, scene_path);
+  if (parts == RunDataParts::kAll) {
+    const auto summary_path = dir / "summary.json";
+    data.summary = read_json(summary_path);
+    require(data.summary.is_object(), summary_path, "expected a JSON object");
+    const auto events_path = dir / "events.json";
+    data.events = read_json(events_path);
+    require(data.events.is_array(), events_path, "expected a JSON array");
+  }
   const auto trace_path = dir / "trace.csv";
-  files.trace = read_csv(trace_path);
-  check_trace(files.trace, trace_path);
+  data.trace = read_csv(trace_path);
+  check_trace(data.trace, trace_path);
   const auto people_path = dir / "people.csv";
-  files.people = read_csv(people_path);
-  check_people(files.people, files.trace, files.scene, people_path);
-  return files;
+  data.people = read_csv(people_path);
+  check_people(data.people, data.trace, data.scene, people_path);
+  return data;
 }
 
-}  // namespace cbfstl::report
+}  // namespace cbfstl::io

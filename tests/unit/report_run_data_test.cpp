@@ -1,5 +1,7 @@
-// Reading a run directory back: every file is required, malformed files are named with their
-// line, and people.csv must match trace.csv row for row.
+// Reading a run directory back (io::read_run_data, the reader of the report and the video; here
+// with the report tests, whose sample run it reads):
+// every file is required, malformed files are named with their line, and people.csv must match
+// trace.csv row for row.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,17 +9,17 @@
 #include <fstream>
 
 #include "cbfstl/error.hpp"
-#include "cbfstl/report/run_files.hpp"
+#include "cbfstl/io/run_data.hpp"
 #include "support/report_sample_run.hpp"
 
-namespace cbfstl::report {
+namespace cbfstl::io {
 namespace {
 
 using ::testing::HasSubstr;
 
 std::string error_of(const std::filesystem::path& dir) {
   try {
-    (void)read_run_files(dir);
+    (void)read_run_data(dir);
   } catch (const Error& e) {
     return e.what();
   }
@@ -28,18 +30,18 @@ void overwrite(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::trunc) << text;
 }
 
-class ReportRunFiles : public ::testing::Test {
+class IoRunData : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = cbfstl::testing::fresh_directory("report_run_files");
+    dir_ = cbfstl::testing::fresh_directory("io_run_data");
     cbfstl::testing::write_sample_run(cbfstl::testing::sample_run(), dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::filesystem::path dir_;
 };
 
-TEST_F(ReportRunFiles, ReadsAllFiveFiles) {
-  const RunFiles files = read_run_files(dir_);
+TEST_F(IoRunData, ReadsAllFiveFiles) {
+  const RunData files = read_run_data(dir_);
   EXPECT_EQ(files.scene["scenario"], "sample");
   EXPECT_EQ(files.summary["steps"], 50);
   EXPECT_TRUE(files.events.is_array());
@@ -49,7 +51,33 @@ TEST_F(ReportRunFiles, ReadsAllFiveFiles) {
   EXPECT_TRUE(files.people.find("p1.present").has_value());
 }
 
-TEST_F(ReportRunFiles, AMissingFileIsNamed) {
+TEST_F(IoRunData, TheSceneAndTracesAloneAreEnoughForAViewer) {
+  std::filesystem::remove(dir_ / "summary.json");
+  std::filesystem::remove(dir_ / "events.json");
+  const RunData files = read_run_data(dir_, RunDataParts::kSceneAndTraces);
+  EXPECT_TRUE(files.summary.is_null());
+  EXPECT_TRUE(files.events.is_null());
+  EXPECT_EQ(files.trace.size(), 50u);
+  EXPECT_EQ(files.people.size(), 50u);
+  EXPECT_THAT(error_of(dir_), HasSubstr("summary.json: cannot open"));
+}
+
+TEST_F(IoRunData, TheChecksApplyToDataInMemory) {
+  RunData files = read_run_data(dir_);
+  EXPECT_NO_THROW(check_run_data(files, dir_));
+  files.events = nlohmann::json::object();
+  EXPECT_THROW(check_run_data(files, dir_), Error);
+  EXPECT_NO_THROW(check_run_data(files, dir_, RunDataParts::kSceneAndTraces));
+  files.people = stl::Trace();
+  try {
+    check_run_data(files, "run", RunDataParts::kSceneAndTraces);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("run/people.csv: no column 'p0.x'"));
+  }
+}
+
+TEST_F(IoRunData, AMissingFileIsNamed) {
   for (const char* name :
        {"scene.json", "summary.json", "events.json", "trace.csv", "people.csv"}) {
     SetUp();
@@ -59,12 +87,12 @@ TEST_F(ReportRunFiles, AMissingFileIsNamed) {
   EXPECT_THAT(error_of(dir_ / "nowhere"), HasSubstr("not a run directory"));
 }
 
-TEST_F(ReportRunFiles, MalformedJsonIsNamedWithItsLine) {
+TEST_F(IoRunData, MalformedJsonIsNamedWithItsLine) {
   overwrite(dir_ / "summary.json", "{\n  \"scenario\": \"x\",\n  oops\n}\n");
   EXPECT_THAT(error_of(dir_), HasSubstr((dir_ / "summary.json").string() + ":3: not valid JSON"));
 }
 
-TEST_F(ReportRunFiles, TheSceneFormatIsChecked) {
+TEST_F(IoRunData, TheSceneFormatIsChecked) {
   overwrite(dir_ / "scene.json", R"({"format": "something-else"})");
   EXPECT_THAT(error_of(dir_), HasSubstr("scene.json: format: expected \"cbfstl-scene/1\""));
   overwrite(dir_ / "events.json", "{}");
@@ -73,22 +101,22 @@ TEST_F(ReportRunFiles, TheSceneFormatIsChecked) {
   EXPECT_THAT(error_of(dir_), HasSubstr("events.json: expected a JSON array"));
 }
 
-TEST_F(ReportRunFiles, MalformedCsvIsNamedWithItsLine) {
+TEST_F(IoRunData, MalformedCsvIsNamedWithItsLine) {
   overwrite(dir_ / "trace.csv", "time,robot.x\n0,1\n0.02,abc\n");
   EXPECT_THAT(error_of(dir_), HasSubstr((dir_ / "trace.csv").string() + ":3:"));
 }
 
-TEST_F(ReportRunFiles, TraceColumnsTheReportNeedsAreRequired) {
+TEST_F(IoRunData, TraceColumnsTheReportNeedsAreRequired) {
   overwrite(dir_ / "trace.csv", "time,robot.x\n0,1\n");
   EXPECT_THAT(error_of(dir_), HasSubstr("trace.csv: no column 'robot.y'"));
 }
 
-TEST_F(ReportRunFiles, PeopleMustMatchTheTraceAndTheScene) {
+TEST_F(IoRunData, PeopleMustMatchTheTraceAndTheScene) {
   overwrite(dir_ / "people.csv", "time\n0\n");
   EXPECT_THAT(error_of(dir_), HasSubstr("people.csv: no column 'p0.x'"));
 
   // Same columns, a different time at the third row (line 4 of the file).
-  const RunFiles files = read_run_files((SetUp(), dir_));
+  const RunData files = read_run_data((SetUp(), dir_));
   std::string text = "time";
   for (const auto& name : files.people.names()) text += "," + name;
   text += "\n";
@@ -102,4 +130,4 @@ TEST_F(ReportRunFiles, PeopleMustMatchTheTraceAndTheScene) {
 }
 
 }  // namespace
-}  // namespace cbfstl::report
+}  // namespace cbfstl::io

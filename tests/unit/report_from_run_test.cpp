@@ -1,0 +1,90 @@
+// The report `cbfstl run` builds from the run in memory (io::RunOutcome::data) is byte for byte
+// the one `cbfstl report DIR` rebuilds from the files the same run wrote: the CSV numbers are
+// shortest round-trip text and the JSON is kept as parsed from the text written.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "cbfstl/io/run.hpp"
+#include "cbfstl/io/run_data.hpp"
+#include "cbfstl/io/scenario.hpp"
+#include "cbfstl/report/report.hpp"
+#include "cbfstl/video/run_files.hpp"
+#include "support/report_sample_run.hpp"
+
+namespace cbfstl::report {
+namespace {
+
+void expect_same_trace(const stl::Trace& memory, const stl::Trace& file) {
+  ASSERT_EQ(memory.names(), file.names());
+  ASSERT_EQ(memory.size(), file.size());
+  for (std::size_t k = 0; k < memory.size(); ++k) {
+    ASSERT_EQ(memory.times()[k], file.times()[k]) << k;
+  }
+  for (std::size_t c = 0; c < memory.names().size(); ++c) {
+    for (std::size_t k = 0; k < memory.size(); ++k) {
+      // The same value and sign (0 and -0 compare equal but are written differently).
+      ASSERT_EQ(memory.column(c)[k], file.column(c)[k]) << memory.names()[c] << " row " << k;
+      ASSERT_EQ(std::signbit(memory.column(c)[k]), std::signbit(file.column(c)[k]))
+          << memory.names()[c] << " row " << k;
+    }
+  }
+}
+
+class ReportFromRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = cbfstl::testing::fresh_directory("report_from_run");
+    // The reference scenario, shortened: pedestrians, tasks and the user detected within it.
+    const io::Scenario scenario = io::load_scenario(
+        (std::filesystem::path(CBFSTL_SOURCE_DIR) / "scenarios" / "reference.yaml").string());
+    io::RunOptions options;
+    options.out_dir = dir_;
+    options.duration = 20.0;
+    outcome_ = io::run_scenario(scenario, options);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+  io::RunOutcome outcome_;
+};
+
+TEST_F(ReportFromRun, TheRunInMemoryIsWhatItsFilesReadBack) {
+  const io::RunData files = io::read_run_data(dir_);
+  const io::RunData& memory = outcome_.data;
+  EXPECT_NO_THROW(io::check_run_data(memory, dir_));
+  EXPECT_EQ(memory.scene, files.scene);
+  EXPECT_EQ(memory.summary, files.summary);
+  EXPECT_EQ(memory.events, files.events);
+  EXPECT_FALSE(memory.people.names().empty());
+  expect_same_trace(memory.trace, files.trace);
+  expect_same_trace(memory.people, files.people);
+}
+
+TEST_F(ReportFromRun, TheReportFromMemoryIsTheReportFromTheFiles) {
+  const std::string from_memory = report_html(outcome_.data);
+  EXPECT_EQ(from_memory, report_html(io::read_run_data(dir_)));
+  // And as written to the file by either path.
+  write_report(outcome_.data, dir_ / "memory.html");
+  write_report(dir_, dir_ / "files.html");
+  const auto read = [](const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(read(dir_ / "memory.html"), from_memory);
+  EXPECT_EQ(read(dir_ / "files.html"), from_memory);
+}
+
+TEST_F(ReportFromRun, TheVideoBindsTheRunInMemory) {
+  const video::RunFiles run(std::move(outcome_.data), dir_);
+  const video::RunFiles files = video::load_run_files(dir_);
+  EXPECT_EQ(run.signals().time.size(), files.signals().time.size());
+  EXPECT_EQ(run.scene().pedestrians.size(), files.scene().pedestrians.size());
+  EXPECT_EQ(run.signals().robot_x.back(), files.signals().robot_x.back());
+}
+
+}  // namespace
+}  // namespace cbfstl::report

@@ -9,6 +9,7 @@
 
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/model/omni3.hpp"
+#include "fixed_iterations.hpp"
 #include "percentiles.hpp"
 
 namespace cbfstl::bench {
@@ -83,6 +84,7 @@ void BM_ControllerStep(benchmark::State& state) {
   state.counters["rows"] = controller.last_problem().num_rows();
 }
 BENCHMARK(BM_ControllerStep)
+    ->Apply(fixed_iterations_from_env)
     ->ArgName("people")
     ->Arg(2)
     ->Arg(1)

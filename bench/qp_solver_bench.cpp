@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cbfstl/qp/solver.hpp"
+#include "fixed_iterations.hpp"
 
 namespace {
 
@@ -155,9 +156,17 @@ void BM_QpSolve(benchmark::State& state) {
   state.counters["cone_active"] = static_cast<double>(cone_active) / n;
   state.counters["solved"] = static_cast<double>(solved) / n;
   state.counters["iterations"] = static_cast<double>(iterations) / n;
+  // Share of solves that started from the kept box-bound factors (SolverSettings).
+  state.counters["box_reuse"] = static_cast<double>(solver.box_prefix_starts()) / n;
 }
 
-BENCHMARK(BM_QpSolve)->ArgName("rows")->Arg(16)->Arg(64)->Arg(256)->Arg(1024);
+BENCHMARK(BM_QpSolve)
+    ->Apply(cbfstl::bench::fixed_iterations_from_env)
+    ->ArgName("rows")
+    ->Arg(16)
+    ->Arg(64)
+    ->Arg(256)
+    ->Arg(1024);
 
 }  // namespace
 

@@ -19,8 +19,66 @@ bool finite2(const Eigen::Vector2d& v) noexcept {
 }
 
 bool finite_sample(const cbf::BarrierSample& s) noexcept {
-  return std::isfinite(s.h) && std::isfinite(s.dh_dt) && s.dh_dx.allFinite();
+  // x * 0 is 0 for finite x and NaN for NaN and infinities: one test for all five values.
+  const double zero =
+      s.h * 0.0 + s.dh_dt * 0.0 + s.dh_dx(0) * 0.0 + s.dh_dx(1) * 0.0 + s.dh_dx(2) * 0.0;
+  return zero == 0.0;
 }
+
+/// Turns barrier samples into QP rows: dh/dx (f + g u) + dh/dt >= -k h, i.e.
+/// (dh/dx g) u >= -k h - dh/dx f - dh/dt, plus the term's slack column and, for hard rows,
+/// the sampled-data margin (ControllerSettings::sampling_period). The number of inputs is a
+/// compile-time constant: for rows of 4-5 entries the loop set-up otherwise costs more than
+/// the arithmetic.
+struct RowWriter {
+  const model::InputMatrix& g;
+  const model::State& drift;
+  double gain;
+  double arc_dip_rate;  // > 0 only for hard rows
+  int slack_column;     // < 0 for hard rows
+  int stl_slack_column;
+  int fov_slack_column;
+
+  /// Writes one row per sample into a (row-major, `stride` apart) and b; stops at the first
+  /// non-finite sample and returns the rows written.
+  template <int M>
+  int write(std::span<const cbf::BarrierSample> samples, double* a, Eigen::Index stride, double* b,
+            double& min_barrier) const noexcept {
+    std::array<std::array<double, model::kStateSize>, M> gt{};  // g^T, in registers
+    for (int i = 0; i < M; ++i) {
+      for (int j = 0; j < model::kStateSize; ++j) {
+        gt[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = g(j, i);
+      }
+    }
+    const double f0 = drift(0);
+    const double f1 = drift(1);
+    const double f2 = drift(2);
+    int k = 0;
+    for (const cbf::BarrierSample& s : samples) {
+      if (!finite_sample(s)) break;
+      min_barrier = std::min(min_barrier, s.h);
+      const double d0 = s.dh_dx(0);
+      const double d1 = s.dh_dx(1);
+      const double d2 = s.dh_dx(2);
+      for (int i = 0; i < M; ++i) {
+        const auto& gi = gt[static_cast<std::size_t>(i)];
+        a[i] = d0 * gi[0] + d1 * gi[1] + d2 * gi[2];
+      }
+      a[stl_slack_column] = 0.0;
+      a[fov_slack_column] = 0.0;
+      double margin = 0.0;
+      if (slack_column >= 0) {
+        a[slack_column] = 1.0;
+      } else if (arc_dip_rate > 0.0) {
+        margin = arc_dip_rate * std::sqrt(d0 * d0 + d1 * d1);
+      }
+      b[k] = -gain * s.h - (d0 * f0 + d1 * f1 + d2 * f2) - s.dh_dt + margin;
+      a += stride;
+      ++k;
+    }
+    return k;
+  }
+};
 
 int max_term_rows(const cbf::ObstacleTerm& obstacles, const cbf::PeopleTerm& people,
                   const cbf::FieldOfViewTerm& fov, const cbf::StlBarrierTerm& stl) {
@@ -136,45 +194,31 @@ bool Controller::add_term_rows(const cbf::BarrierTerm& term, TermKind kind,
   const int written = term.write(input, std::span<cbf::BarrierSample>(samples_));
   TermReport& report = result.terms[static_cast<int>(kind)];
   report.rows = written;
-  // Raw loops over the row-major A, with g and f in locals (A's writes cannot alias them):
-  // for rows of 4-5 entries Eigen's dynamic-size block assignments (a memset call, a
-  // product set-up) cost more than the arithmetic. Columns: m inputs, then the two slacks.
-  const int m = num_inputs_;
-  std::array<std::array<double, model::kStateSize>, model::kMaxInputs> g{};  // g^T
-  for (int i = 0; i < m; ++i) {
-    for (int j = 0; j < model::kStateSize; ++j) {
-      g[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = g_(j, i);
-    }
-  }
-  const double f0 = drift_(0);
-  const double f1 = drift_(1);
-  const double f2 = drift_(2);
   const int first = problem_.num_rows();
+  const RowWriter writer{
+      g_, drift_, gain, arc_dip_rate, slack_column, stl_slack_column_, fov_slack_column_};
+  const std::span<const cbf::BarrierSample> samples(samples_.data(),
+                                                    static_cast<std::size_t>(written));
   const Eigen::Index stride = problem_.A.cols();
   double* a = problem_.A.data() + static_cast<Eigen::Index>(first) * stride;
-  for (int k = 0; k < written; ++k, a += stride) {
-    const cbf::BarrierSample& s = samples_[static_cast<std::size_t>(k)];
-    if (!finite_sample(s)) {
-      problem_.set_num_rows(first + k);
-      return false;
-    }
-    report.min_barrier = std::min(report.min_barrier, s.h);
-    // dh/dx (f + g u) + dh/dt >= -k h   <=>   (dh/dx g) u >= -k h - dh/dx f - dh/dt
-    const double d0 = s.dh_dx(0);
-    const double d1 = s.dh_dx(1);
-    const double d2 = s.dh_dx(2);
-    for (int i = 0; i < m; ++i) {
-      const auto& gi = g[static_cast<std::size_t>(i)];
-      a[i] = d0 * gi[0] + d1 * gi[1] + d2 * gi[2];
-    }
-    a[stl_slack_column_] = 0.0;
-    a[fov_slack_column_] = 0.0;
-    if (slack_column >= 0) a[slack_column] = 1.0;
-    const double margin = arc_dip_rate > 0.0 ? arc_dip_rate * std::sqrt(d0 * d0 + d1 * d1) : 0.0;
-    problem_.b(first + k) = -gain * s.h - (d0 * f0 + d1 * f1 + d2 * f2) - s.dh_dt + margin;
+  double* b = problem_.b.data() + first;
+  int done = 0;
+  switch (num_inputs_) {
+    case 3:
+      done = writer.write<3>(samples, a, stride, b, report.min_barrier);
+      break;
+    case 2:
+      done = writer.write<2>(samples, a, stride, b, report.min_barrier);
+      break;
+    default:
+      done = writer.write<1>(samples, a, stride, b, report.min_barrier);
+      break;
+  }
+  for (int k = 0; k < done; ++k) {
     row_origin_[static_cast<std::size_t>(first + k)] = {kind, k};
   }
-  problem_.set_num_rows(first + written);
+  problem_.set_num_rows(first + done);
+  if (done < written) return false;
   if (slack_column >= 0 && written > 0) problem_.upper(slack_column) = kInfinity;
   return true;
 }

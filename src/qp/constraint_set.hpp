@@ -35,6 +35,14 @@ class ConstraintSet {
   [[nodiscard]] int num_rows() const noexcept { return m_; }
   [[nodiscard]] int num_variables() const noexcept { return n_; }
   [[nodiscard]] bool is_equality(int p) const noexcept { return p >= m_ + 2 * n_; }
+  /// A box bound: lower [m, m + n) or upper [m + n, m + 2n).
+  [[nodiscard]] bool is_bound(int p) const noexcept { return p >= m_ && p < m_ + 2 * n_; }
+  /// The value of box bound p (lower or upper; may be infinite).
+  [[nodiscard]] double bound_value(int p) const noexcept {
+    return p < m_ + n_ ? problem_->lower[p - m_] : problem_->upper[p - m_ - n_];
+  }
+  /// The relative feasibility tolerance prepare() was given.
+  [[nodiscard]] double feasibility_tolerance() const noexcept { return tolerance_; }
   [[nodiscard]] bool is_zero_row(int i) const noexcept { return inv_norm_[i] == 0.0; }
   [[nodiscard]] double inv_norm(int i) const noexcept { return inv_norm_[i]; }
   /// For equality p: the cone it comes from, the row of C, the sign and 1/||C_j||.

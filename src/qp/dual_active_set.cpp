@@ -1,5 +1,6 @@
 #include "qp/dual_active_set.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -35,6 +36,7 @@ DualActiveSet::DualActiveSet(int max_constraints)
     : is_active_(static_cast<std::size_t>(max_constraints), 0) {}
 
 bool DualActiveSet::factor(const Matrix& H, const Vector& f, double min_pivot_ratio) noexcept {
+  factor_id_ = ++next_factor_id_;
   n_ = static_cast<int>(H.rows());
   f_ = f;
   return with_size(n_, [&](auto size) { return factor_n<size()>(H, min_pivot_ratio); });
@@ -80,7 +82,8 @@ bool DualActiveSet::factor_n(const Matrix& H, double min_pivot_ratio) noexcept {
   return true;
 }
 
-void DualActiveSet::load_factor(const Square& inverse_factor, int n) noexcept {
+void DualActiveSet::load_factor(const Square& inverse_factor, int n, long id) noexcept {
+  factor_id_ = id;
   n_ = n;
   J0_ = inverse_factor;
 }
@@ -100,45 +103,52 @@ double DualActiveSet::reduced_product(const Vector& g, const Vector& h) const no
 }
 
 GiOutcome DualActiveSet::solve(ConstraintSet& set, const int* warm, int num_warm,
-                               int iteration_limit, int& iterations) noexcept {
+                               int iteration_limit, int& iterations,
+                               bool reuse_box_prefix) noexcept {
   return with_size(n_, [&](auto size) {
-    return solve_n<size()>(set, warm, num_warm, iteration_limit, iterations);
+    return solve_n<size()>(set, warm, num_warm, iteration_limit, iterations, reuse_box_prefix);
   });
 }
 
 template <int N>
 GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_warm,
-                                 int iteration_limit, int& iterations) noexcept {
+                                 int iteration_limit, int& iterations,
+                                 bool reuse_box_prefix) noexcept {
   constexpr int n = N;
   for (int j = 0; j < q_; ++j) {
     is_active_[static_cast<std::size_t>(active_[static_cast<std::size_t>(j)])] = 0;
   }
   q_ = 0;
-  J_ = J0_;  // fresh L^{-T}: rotations of earlier solves would accumulate rounding
-  // R needs no clearing: add_constraint writes all of column q (zeros below the diagonal).
-  // Unconstrained minimiser u = -J J^T f.
-  for (int i = 0; i < n; ++i) {
-    double s = 0.0;
-    for (int k = 0; k < n; ++k) {
-      s += J_(k, i) * f_[k];
-    }
-    d_[i] = s;
-  }
-  u_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    double s = 0.0;
-    for (int k = 0; k < n; ++k) {
-      s -= J_(i, k) * d_[k];
-    }
-    u_[i] = s;
-  }
 
+  // The leading warm entries that are box bounds: the factors they leave are kept.
+  int prefix = 0;
+  while (reuse_box_prefix && prefix < num_warm && prefix < kMaxVariables &&
+         set.is_bound(warm[prefix])) {
+    ++prefix;
+  }
   int warm_pos = 0;
+  bool save_pending = false;
+  if (prefix > 0 && prefix_matches(set, warm, prefix) && restore_prefix<N>(set)) {
+    ++box_prefix_starts_;  // the warm loop below skips the bounds already active
+  } else {
+    start_unconstrained<N>();
+    save_pending = prefix > 0;
+  }
+  // Called where the state is complete (no constraint half added).
+  auto save_once_prefix_done = [&] {
+    if (save_pending && warm_pos == prefix) {
+      save_prefix(set, warm, prefix);
+      save_pending = false;
+    }
+  };
+
   for (;;) {
     // Choose a violated constraint: the warm ones first, then the most violated.
     int p = -1;
     bool from_warm = false;
+    save_once_prefix_done();
     while (warm_pos < num_warm && p < 0) {
+      save_once_prefix_done();
       const int w = warm[warm_pos++];
       if (w < set.size() && is_active_[static_cast<std::size_t>(w)] == 0) {
         if (set.is_equality(w)) {
@@ -151,6 +161,8 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
       }
     }
     if (p < 0) {
+      save_once_prefix_done();  // the warm list may end with skipped prefix entries
+      save_pending = false;     // past the prefix: what follows depends on the rows
       p = set.most_violated(u_, is_active_);
       if (p < 0) {
         return GiOutcome::kOptimal;
@@ -238,6 +250,126 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
       }
     }
   }
+}
+
+template <int N>
+void DualActiveSet::start_unconstrained() noexcept {
+  constexpr int n = N;
+  J_ = J0_;  // fresh L^{-T}: rotations of earlier solves would accumulate rounding
+  // R needs no clearing: add_constraint writes all of column q (zeros below the diagonal).
+  // Unconstrained minimiser u = -J J^T f.
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int k = 0; k < n; ++k) {
+      s += J_(k, i) * f_[k];
+    }
+    d_[i] = s;
+  }
+  u_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int k = 0; k < n; ++k) {
+      s -= J_(i, k) * d_[k];
+    }
+    u_[i] = s;
+  }
+}
+
+bool DualActiveSet::prefix_matches(const ConstraintSet& set, const int* warm,
+                                   int length) const noexcept {
+  const BoxPrefix& c = prefix_;
+  if (!c.valid || c.factor_id != factor_id_ || c.n != n_ || c.m != set.num_rows() ||
+      c.length != length) {
+    return false;
+  }
+  bool same = true;
+  for (int j = 0; j < length; ++j) {
+    same = same && c.warm[static_cast<std::size_t>(j)] == warm[j];
+  }
+  return same;
+}
+
+void DualActiveSet::save_prefix(const ConstraintSet& set, const int* warm, int length) noexcept {
+  BoxPrefix& c = prefix_;
+  c.factor_id = factor_id_;
+  c.n = n_;
+  c.m = set.num_rows();
+  c.length = length;
+  for (int j = 0; j < length; ++j) {
+    c.warm[static_cast<std::size_t>(j)] = warm[j];
+  }
+  c.q = q_;
+  c.active = active_;
+  c.J = J_;
+  c.R = R_;
+  c.valid = true;
+}
+
+// With u = J y, the active bounds N^T u = rhs read R^T y1 = rhs (J^T N = [R; 0]) and the
+// objective is 1/2 |y|^2 + (J^T f)^T y, so the minimiser over them has y1 = R^{-T} rhs,
+// y2 = -(J^T f)_2, and its multipliers (H u + f = N lambda, times J^T) R lambda = y1 +
+// (J^T f)_1. It starts the method only when lambda >= 0 (dual feasible).
+template <int N>
+bool DualActiveSet::restore_prefix(const ConstraintSet& set) noexcept {
+  constexpr int n = N;
+  const BoxPrefix& c = prefix_;
+  const int q = c.q;
+  std::array<double, n> g{};  // J^T f
+  for (int j = 0; j < n; ++j) {
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) {
+      s += c.J(i, j) * f_[i];
+    }
+    g[static_cast<std::size_t>(j)] = s;
+  }
+  std::array<double, n> y{};
+  for (int j = 0; j < q; ++j) {  // R^T y1 = rhs, forward
+    const int p = c.active[static_cast<std::size_t>(j)];
+    const double bound = set.bound_value(p);
+    if (!std::isfinite(bound)) {
+      return false;  // the box changed under the kept bounds
+    }
+    double s = p < set.num_rows() + n ? bound : -bound;  // lower: u_j >= l; upper: -u_j >= -h
+    for (int k = 0; k < j; ++k) {
+      s -= c.R(k, j) * y[static_cast<std::size_t>(k)];
+    }
+    y[static_cast<std::size_t>(j)] = s / c.R(j, j);
+  }
+  for (int j = q; j < n; ++j) {
+    y[static_cast<std::size_t>(j)] = -g[static_cast<std::size_t>(j)];
+  }
+  std::array<double, kMaxVariables> lambda{};
+  bool dual_feasible = true;
+  for (int j = q - 1; j >= 0; --j) {  // R lambda = y1 + g1, backward
+    const auto js = static_cast<std::size_t>(j);
+    double s = y[js] + g[js];
+    for (int k = j + 1; k < q; ++k) {
+      s -= c.R(j, k) * lambda[static_cast<std::size_t>(k)];
+    }
+    lambda[js] = s / c.R(j, j);
+    dual_feasible = dual_feasible && lambda[js] >= 0.0;  // false for a NaN (infinite bound)
+  }
+  if (!dual_feasible) {
+    return false;
+  }
+  u_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int j = 0; j < n; ++j) {
+      s += c.J(i, j) * y[static_cast<std::size_t>(j)];
+    }
+    u_[i] = s;
+  }
+  q_ = q;
+  // Only the columns in use: J's first n, R's first q (the rest is rewritten before use).
+  std::copy_n(c.J.data(), static_cast<std::size_t>(kMaxVariables * n), J_.data());
+  std::copy_n(c.R.data(), static_cast<std::size_t>(kMaxVariables * q), R_.data());
+  active_ = c.active;
+  lambda_ = lambda;
+  for (int j = 0; j < q_; ++j) {
+    is_active_[static_cast<std::size_t>(active_[static_cast<std::size_t>(j)])] = 1;
+  }
+  return true;
 }
 
 template <int N>

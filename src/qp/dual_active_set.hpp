@@ -10,15 +10,12 @@
 #include <vector>
 
 #include "cbfstl/qp/problem.hpp"
+#include "qp/box_prefix.hpp"
 #include "qp/constraint_set.hpp"
 
 namespace cbfstl::qp::internal {
 
 enum class GiOutcome { kOptimal, kInfeasible, kIterationLimit };
-
-/// Fixed 8 x 8 storage: a compile-time column stride, so that the size-templated kernels
-/// (fixed_size.hpp) index without multiplications by a run-time size.
-using Square = Eigen::Matrix<double, kMaxVariables, kMaxVariables>;
 
 class DualActiveSet {
  public:
@@ -31,16 +28,24 @@ class DualActiveSet {
   /// an unchanged H is never factored twice).
   [[nodiscard]] const Square& factor_matrix() const noexcept { return J0_; }
   [[nodiscard]] int factor_size() const noexcept { return n_; }
-  void load_factor(const Square& inverse_factor, int n) noexcept;
+  /// Identifies the factorisation in use: every factor() call makes a new id, and a saved
+  /// factor is put back with the id it had.
+  [[nodiscard]] long factor_id() const noexcept { return factor_id_; }
+  void load_factor(const Square& inverse_factor, int n, long id) noexcept;
   /// Replaces f, keeping the factorisation.
   void set_linear(const Vector& f) noexcept { f_ = f; }
 
   /// Runs the method from the unconstrained minimiser of the factored problem, first trying
-  /// the constraints in warm[0..num_warm) (in order) when violated. `iterations` counts
+  /// the constraints in warm[0..num_warm) (in order) when violated. When the leading warm
+  /// entries are box bounds, the factors they leave are kept, and the next solve with the same
+  /// factor and the same leading bounds starts from them (BoxPrefix), so callers should list
+  /// bounds first; `reuse_box_prefix` = false always starts afresh. `iterations` counts
   /// active-set changes (adding a warm constraint by a full step is free) and is checked
   /// against `iteration_limit` (both cumulative over the caller's solve).
   GiOutcome solve(ConstraintSet& set, const int* warm, int num_warm, int iteration_limit,
-                  int& iterations) noexcept;
+                  int& iterations, bool reuse_box_prefix = true) noexcept;
+  /// Solves that started from a kept BoxPrefix (a measure for tests and benchmarks).
+  [[nodiscard]] long box_prefix_starts() const noexcept { return box_prefix_starts_; }
 
   [[nodiscard]] const Vector& u() const noexcept { return u_; }
   [[nodiscard]] int num_active() const noexcept { return q_; }
@@ -56,14 +61,24 @@ class DualActiveSet {
   bool factor_n(const Matrix& H, double min_pivot_ratio) noexcept;
   template <int N>
   GiOutcome solve_n(ConstraintSet& set, const int* warm, int num_warm, int iteration_limit,
-                    int& iterations) noexcept;
+                    int& iterations, bool reuse_box_prefix) noexcept;
   template <int N>
   void add_constraint() noexcept;
   template <int N>
   void drop_constraint(int k) noexcept;
+  template <int N>
+  void start_unconstrained() noexcept;
+  [[nodiscard]] bool prefix_matches(const ConstraintSet& set, const int* warm,
+                                    int length) const noexcept;
+  void save_prefix(const ConstraintSet& set, const int* warm, int length) noexcept;
+  template <int N>
+  [[nodiscard]] bool restore_prefix(const ConstraintSet& set) noexcept;
 
   int n_ = 0;
   int q_ = 0;
+  long factor_id_ = 0;
+  long next_factor_id_ = 0;
+  long box_prefix_starts_ = 0;
   Square L_ = Square::Zero();
   Square J0_ = Square::Zero();  // L^{-T} as factored
   Square J_ = Square::Zero();
@@ -77,6 +92,7 @@ class DualActiveSet {
   std::array<int, kMaxVariables> active_{};
   std::array<double, kMaxVariables> lambda_{};
   std::vector<char> is_active_;
+  BoxPrefix prefix_;
 };
 
 }  // namespace cbfstl::qp::internal

@@ -88,70 +88,104 @@ double max_violation(const Problem& problem, const Vector& u, bool rows,
 
 namespace {
 
+// ||C u + c|| with the number of variables fixed.
+template <int N>
+double cone_norm_n(const Cone& cone, const std::array<double, N>& u) noexcept {
+  double sum = 0.0;
+  for (Eigen::Index j = 0; j < cone.C.rows(); ++j) {
+    double r = cone.c[j];
+    for (int v = 0; v < N; ++v) {
+      r += cone.C(j, v) * u[static_cast<std::size_t>(v)];
+    }
+    sum += r * r;
+  }
+  return std::sqrt(sum);
+}
+
 template <int N>
 void compute_residuals_n(const Problem& problem, Result& result,
                          const Eigen::VectorXd* inv_norm) noexcept {
   constexpr int n = N;
   const int m = problem.num_rows();
-  const Vector& u_vector = result.u;
   std::array<double, n> u{};
   for (int v = 0; v < n; ++v) {
-    u[static_cast<std::size_t>(v)] = u_vector[v];
+    u[static_cast<std::size_t>(v)] = result.u[v];
   }
-  auto row_norm = [&](int i) {
-    if (inv_norm != nullptr) {
-      const double s = (*inv_norm)[i];
-      return s > 0.0 ? 1.0 / s : 0.0;
+  const double* inv = inv_norm != nullptr ? inv_norm->data() : nullptr;
+  // 1/||a_i|| (0 for a zero row), from the solver's scaling when it is given.
+  auto inverse_norm = [&](int i, const double* a) {
+    if (inv != nullptr) {
+      return inv[i];
     }
-    return std::sqrt(row_norm2(problem, i));
+    double norm2 = 0.0;
+    for (int v = 0; v < n; ++v) {
+      norm2 += a[v] * a[v];
+    }
+    return norm2 > 0.0 ? 1.0 / std::sqrt(norm2) : 0.0;
   };
 
-  // One pass over the rows: the primal violation of every row and, for the rows with a
-  // multiplier (few), their stationarity terms. Stationarity is
-  // H u + f - A^T lambda - z + sum C^T w, relative to its largest term.
+  // Stationarity H u + f - A^T lambda - z + sum C^T w, relative to its largest term.
   std::array<double, kMaxVariables> stationarity{};
   double scale = 0.0;
   for (int v = 0; v < n; ++v) {
     double hu = 0.0;
     for (int w = 0; w < n; ++w) {
-      hu += problem.H(v, w) * u[w];
+      hu += problem.H(v, w) * u[static_cast<std::size_t>(w)];
     }
     stationarity[static_cast<std::size_t>(v)] = hu + problem.f[v];
     scale = std::max({scale, std::abs(hu), std::abs(problem.f[v])});
   }
+
+  // Complementarity as the NCP function min(|multiplier|, |slack|), both relative; the
+  // multipliers are relative to the largest, known only at the end, so the rows' pairs wait
+  // here (a solver result has at most n + equalities of them; more are checked again below).
+  constexpr int kKept = 2 * kMaxVariables;
+  std::array<double, kKept> pair_multiplier{};
+  std::array<double, kKept> pair_slack{};
+  int pairs = 0;
+  bool more_pairs = false;
+
+  // One pass over the rows: the primal violation of every row and, for the rows with a
+  // multiplier (few), their stationarity terms and complementarity pairs.
   double primal = 0.0;
   double largest = 1.0;  // largest multiplier (rows scaled by ||a_i||)
   const Eigen::Index stride = problem.A.cols();
-  for (int i = 0; i < m; ++i) {
-    const double* a = problem.A.data() + static_cast<Eigen::Index>(i) * stride;
+  const double* a = problem.A.data();
+  const double* lambdas = result.row_multipliers.data();
+  for (int i = 0; i < m; ++i, a += stride) {
     double dot = 0.0;
     for (int v = 0; v < n; ++v) {
-      dot += a[v] * u[v];
+      dot += a[v] * u[static_cast<std::size_t>(v)];
     }
-    const double gap = problem.b[i] - dot;
-    double s = 0.0;
-    if (inv_norm != nullptr) {
-      s = (*inv_norm)[i];
-    } else {
-      const double norm = std::sqrt(row_norm2(problem, i));
-      s = norm > 0.0 ? 1.0 / norm : 0.0;
-    }
+    const double b = problem.b[i];
+    const double s = inverse_norm(i, a);
+    const double gap = b - dot;
     primal = std::max(primal, s > 0.0 ? gap * s : gap);
-    const double lambda = result.row_multipliers[i];
+    const double lambda = lambdas[i];
     if (lambda == 0.0) {
       continue;
     }
-    largest = std::max(largest, std::abs(lambda) * row_norm(i));
+    const double norm = s > 0.0 ? 1.0 / s : 0.0;
+    largest = std::max(largest, std::abs(lambda) * norm);
     for (int v = 0; v < n; ++v) {
       const double term = lambda * a[v];
       stationarity[static_cast<std::size_t>(v)] -= term;
       scale = std::max(scale, std::abs(term));
     }
+    if (pairs < kKept) {
+      pair_multiplier[static_cast<std::size_t>(pairs)] = lambda * norm;
+      pair_slack[static_cast<std::size_t>(pairs)] =
+          (dot - b + result.relaxation * norm) / (norm + std::abs(b));
+      ++pairs;
+    } else {
+      more_pairs = true;
+    }
   }
   for (int j = 0; j < n; ++j) {
-    primal = std::max({primal, problem.lower[j] - u[j], u[j] - problem.upper[j]});
+    const auto js = static_cast<std::size_t>(j);
+    primal = std::max({primal, problem.lower[j] - u[js], u[js] - problem.upper[j]});
     const double z = result.bound_multipliers[j];
-    stationarity[static_cast<std::size_t>(j)] -= z;
+    stationarity[js] -= z;
     scale = std::max(scale, std::abs(z));
     largest = std::max(largest, std::abs(z));
   }
@@ -159,7 +193,7 @@ void compute_residuals_n(const Problem& problem, Result& result,
   for (int k = 0; k < problem.num_cones(); ++k) {
     const auto ks = static_cast<std::size_t>(k);
     const Cone& cone = problem.cones[ks];
-    cone_norms[ks] = cone_norm(cone, u_vector);
+    cone_norms[ks] = cone_norm_n<n>(cone, u);
     primal = std::max(primal, cone_norms[ks] - cone.d);
     const auto& w = result.cone_duals[ks];
     if (w.size() != cone.C.rows() || result.cone_multipliers[ks] == 0.0) {
@@ -182,25 +216,34 @@ void compute_residuals_n(const Problem& problem, Result& result,
   }
   result.dual_residual = dual / (1.0 + scale);
 
-  // Complementarity as the NCP function min(|multiplier|, |slack|), both relative.
   double comp = 0.0;
   auto pair = [&](double multiplier, double slack) {
     comp = std::max(comp, std::min(std::abs(multiplier) / largest, std::abs(slack)));
   };
-  for (int i = 0; i < m; ++i) {
-    const double lambda = result.row_multipliers[i];
-    if (lambda != 0.0) {
-      const double norm = row_norm(i);
-      const double slack = row_dot(problem, i, u_vector) - problem.b[i] + result.relaxation * norm;
-      pair(lambda * norm, slack / (norm + std::abs(problem.b[i])));
+  for (int k = 0; k < pairs; ++k) {
+    pair(pair_multiplier[static_cast<std::size_t>(k)], pair_slack[static_cast<std::size_t>(k)]);
+  }
+  if (more_pairs) {
+    // Past the kept ones (not from the solver): every row with a multiplier, again.
+    a = problem.A.data();
+    for (int i = 0; i < m; ++i, a += stride) {
+      if (lambdas[i] != 0.0) {
+        const double s = inverse_norm(i, a);
+        const double norm = s > 0.0 ? 1.0 / s : 0.0;
+        pair(lambdas[i] * norm,
+             (row_dot(problem, i, result.u) - problem.b[i] + result.relaxation * norm) /
+                 (norm + std::abs(problem.b[i])));
+      }
     }
   }
   for (int j = 0; j < n; ++j) {
     const double z = result.bound_multipliers[j];
     if (z > 0.0) {
-      pair(z, (u[j] - problem.lower[j]) / (1.0 + std::abs(problem.lower[j])));
+      pair(z, (u[static_cast<std::size_t>(j)] - problem.lower[j]) /
+                  (1.0 + std::abs(problem.lower[j])));
     } else if (z < 0.0) {
-      pair(z, (problem.upper[j] - u[j]) / (1.0 + std::abs(problem.upper[j])));
+      pair(z, (problem.upper[j] - u[static_cast<std::size_t>(j)]) /
+                  (1.0 + std::abs(problem.upper[j])));
     }
   }
   for (int k = 0; k < problem.num_cones(); ++k) {

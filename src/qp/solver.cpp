@@ -28,12 +28,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
 #include "cbfstl/error.hpp"
 #include "qp/constraint_set.hpp"
 #include "qp/dual_active_set.hpp"
+#include "qp/fixed_size.hpp"
 #include "qp/residuals.hpp"
 
 namespace cbfstl::qp {
@@ -80,18 +82,12 @@ bool all_finite(const Eigen::DenseBase<Derived>& m) noexcept {
   return zero == 0.0;
 }
 
-// Element-wise equality (NaN never equal), without Eigen's dynamic-size reduction set-up.
-bool same_matrix(const Matrix& a, const Matrix& b) noexcept {
-  if (a.rows() != b.rows() || a.cols() != b.cols()) {
-    return false;
-  }
-  bool same = true;
-  for (Eigen::Index j = 0; j < a.cols(); ++j) {
-    for (Eigen::Index i = 0; i < a.rows(); ++i) {
-      same = same && a(i, j) == b(i, j);
-    }
-  }
-  return same;
+// Bit-for-bit equality of two matrices of the same shape. Used against a matrix that passed
+// validation, so a NaN never matches; a 0 against a -0 differs, which only costs a refactor.
+bool same_bits(const Matrix& a, const Matrix& b) noexcept {
+  // A dynamic-size Eigen matrix stores its rows x cols entries contiguously.
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) == 0;
 }
 
 }  // namespace
@@ -107,10 +103,12 @@ struct Solver::Workspace {
   void use_h_factor() noexcept;  // gi gets the saved factor of H and the problem's f
   [[nodiscard]] bool prepare_cones() noexcept;
   GiOutcome evaluate() noexcept;
+  void bounds_first() noexcept;
   bool factor_mu() noexcept;  // factors H + sum 2 mu C^T C into gi
   GiOutcome solve_level(int level) noexcept;
   GiOutcome solve_qp(double shift, bool rows) noexcept;
-  double cone_gap(int k) noexcept;
+  double cone_gap(int k) noexcept;     // ||C_k u + c_k|| - d_k; the residual into `residual`
+  void cone_gradient(int k) noexcept;  // gradient[k] = C_k^T (C_k u + c_k)
   void fill(Result& result, Status status, double relaxation) noexcept;
   void fill_point(Result& result, Status status, const Vector& u) noexcept;
   void set_point(Result& result, Status status, const Vector& u) noexcept;  // no residuals
@@ -124,6 +122,7 @@ struct Solver::Workspace {
   Matrix H;                   // symmetrised problem H
   Matrix h_given;             // the problem H that H and h_factor were made from
   internal::Square h_factor;  // L^{-T} for H = L L^T
+  long h_factor_id = -1;      // its DualActiveSet::factor_id()
   double max_h = 0.0;         // max |H_ij|
   bool h_valid = false;       // h_given passed validation and factored
   Matrix H_mu;
@@ -133,6 +132,9 @@ struct Solver::Workspace {
   std::array<double, kMaxCones> norm{};    // ||C_k u + c_k||
   std::array<double, kMaxCones> mu{};
   std::array<double, kMaxCones> mu_scale{};
+  std::array<Matrix, kMaxCones> ctc;         // C_k^T C_k
+  std::array<Vector, kMaxCones> ctc_offset;  // C_k^T c_k
+  std::array<bool, kMaxCones> ctc_ready{};   // ctc, ctc_offset hold this solve's cone k
   std::array<int, kMaxCones> soc{};
   int num_soc = 0;
   std::array<int, kMaxVariables> warm{};
@@ -164,7 +166,7 @@ bool Solver::Workspace::valid(const Problem& p, const Result& result) noexcept {
   for (int j = 0; j < n; ++j) {
     const double lo = p.lower[j];
     const double up = p.upper[j];
-    if (std::isnan(lo) || std::isnan(up) || lo == kInf || up == -kInf || lo > up) {
+    if (!(lo <= up) || lo == kInf || up == -kInf) {  // !(lo <= up): also a NaN
       return false;
     }
   }
@@ -177,7 +179,7 @@ bool Solver::Workspace::valid(const Problem& p, const Result& result) noexcept {
   }
   // A control loop solves with the same H step after step: when it equals (bit for bit, so
   // a NaN never matches) the last valid one, its checks and its factorisation still hold.
-  if (!(h_valid && same_matrix(h_given, p.H))) {
+  if (!(h_valid && same_bits(h_given, p.H))) {
     h_valid = false;
     if (!all_finite(p.H)) {
       return false;
@@ -197,6 +199,7 @@ bool Solver::Workspace::valid(const Problem& p, const Result& result) noexcept {
       return false;
     }
     h_factor = gi.factor_matrix();
+    h_factor_id = gi.factor_id();
     h_given = p.H;
     h_valid = true;
     gi_holds_h = true;
@@ -207,7 +210,7 @@ bool Solver::Workspace::valid(const Problem& p, const Result& result) noexcept {
 
 void Solver::Workspace::use_h_factor() noexcept {
   if (!gi_holds_h) {
-    gi.load_factor(h_factor, n);
+    gi.load_factor(h_factor, n, h_factor_id);
     gi_holds_h = true;
   }
   gi.set_linear(problem->f);
@@ -231,6 +234,7 @@ bool Solver::Workspace::prepare_cones() noexcept {
     }
     mu_scale[ks] = (1.0 + max_h) / (2.0 * c_norm2);
     soc[static_cast<std::size_t>(num_soc++)] = k;
+    ctc_ready[ks] = false;
   }
   return consistent;
 }
@@ -250,7 +254,15 @@ double Solver::Workspace::cone_gap(int k) noexcept {
     residual[j] = r;
     sum += r * r;
   }
-  Vector& g = gradient[ks];
+  norm[ks] = std::sqrt(sum);
+  return norm[ks] - cone.d;
+}
+
+void Solver::Workspace::cone_gradient(int k) noexcept {
+  cone_gap(k);  // the residual C_k u + c_k
+  const Cone& cone = problem->cones[static_cast<std::size_t>(k)];
+  const int rows = static_cast<int>(cone.C.rows());
+  Vector& g = gradient[static_cast<std::size_t>(k)];
   for (int v = 0; v < n; ++v) {
     double s = 0.0;
     for (int j = 0; j < rows; ++j) {
@@ -258,8 +270,6 @@ double Solver::Workspace::cone_gap(int k) noexcept {
     }
     g[v] = s;
   }
-  norm[ks] = std::sqrt(sum);
-  return norm[ks] - cone.d;
 }
 
 GiOutcome Solver::Workspace::evaluate() noexcept {
@@ -275,7 +285,8 @@ GiOutcome Solver::Workspace::evaluate() noexcept {
       return GiOutcome::kInfeasible;
     }
   }
-  const GiOutcome outcome = gi.solve(set, warm.data(), num_warm, iteration_limit, iterations);
+  const GiOutcome outcome =
+      gi.solve(set, warm.data(), num_warm, iteration_limit, iterations, settings.reuse_box_prefix);
   if (outcome == GiOutcome::kOptimal) {
     num_warm = gi.num_active();
     for (int j = 0; j < num_warm; ++j) {
@@ -283,6 +294,24 @@ GiOutcome Solver::Workspace::evaluate() noexcept {
     }
   }
   return outcome;
+}
+
+// The next solve's warm start lists the box bounds first: their share of it is kept
+// (DualActiveSet's BoxPrefix). Only between solves: within one, the evaluations keep the
+// order the method found, which in the cone's Newton steps and the relaxation bisection
+// needs the fewest partial steps.
+void Solver::Workspace::bounds_first() noexcept {
+  std::array<int, kMaxVariables> order{};
+  int count = 0;
+  for (const bool bounds : {true, false}) {
+    for (int j = 0; j < num_warm; ++j) {
+      const int p = warm[static_cast<std::size_t>(j)];
+      if (set.is_bound(p) == bounds) {
+        order[static_cast<std::size_t>(count++)] = p;
+      }
+    }
+  }
+  warm = order;
 }
 
 bool Solver::Workspace::factor_mu() noexcept {
@@ -293,22 +322,34 @@ bool Solver::Workspace::factor_mu() noexcept {
     if (mu[k] <= 0.0) {
       continue;
     }
-    const Cone& cone = problem->cones[k];
+    if (!ctc_ready[k]) {
+      // C^T C and C^T c do not change with mu: once per solve, when the cone first binds.
+      const Cone& cone = problem->cones[k];
+      const auto rows = cone.C.rows();
+      ctc[k].resize(n, n);
+      ctc_offset[k].resize(n);
+      for (int a = 0; a < n; ++a) {
+        for (int b = 0; b < n; ++b) {
+          double sum = 0.0;
+          for (Eigen::Index j = 0; j < rows; ++j) {
+            sum += cone.C(j, a) * cone.C(j, b);
+          }
+          ctc[k](a, b) = sum;
+        }
+        double sum = 0.0;
+        for (Eigen::Index j = 0; j < rows; ++j) {
+          sum += cone.C(j, a) * cone.c[j];
+        }
+        ctc_offset[k][a] = sum;
+      }
+      ctc_ready[k] = true;
+    }
     const double w = 2.0 * mu[k];
-    const auto rows = cone.C.rows();
     for (int a = 0; a < n; ++a) {
       for (int b = 0; b < n; ++b) {
-        double s = 0.0;
-        for (Eigen::Index j = 0; j < rows; ++j) {
-          s += cone.C(j, a) * cone.C(j, b);
-        }
-        H_mu(a, b) += w * s;
+        H_mu(a, b) += w * ctc[k](a, b);
       }
-      double s = 0.0;
-      for (Eigen::Index j = 0; j < rows; ++j) {
-        s += cone.C(j, a) * cone.c[j];
-      }
-      f_mu[a] += w * s;
+      f_mu[a] += w * ctc_offset[k][a];
     }
   }
   return gi.factor(H_mu, f_mu, 0.0);
@@ -351,10 +392,12 @@ GiOutcome Solver::Workspace::solve_level(int level) noexcept {
     }
     // Newton on psi = 1/||r|| - 1/d: psi' = 2 g^T G g / ||r||^3, G the reduced inverse
     // Hessian, less the part an inner active cone takes back to stay on its boundary.
+    cone_gradient(k);
     double slope = gi.reduced_product(gradient[ks], gradient[ks]);
     for (int l = level + 1; l < num_soc; ++l) {
       const auto k2 = static_cast<std::size_t>(soc[static_cast<std::size_t>(l)]);
       if (mu[k2] > 0.0) {
+        cone_gradient(static_cast<int>(k2));
         const double m12 = gi.reduced_product(gradient[ks], gradient[k2]);
         const double m22 = gi.reduced_product(gradient[k2], gradient[k2]);
         if (m22 > 0.0) {
@@ -412,15 +455,18 @@ void Solver::Workspace::fill_point(Result& result, Status status, const Vector& 
 void Solver::Workspace::set_point(Result& result, Status status, const Vector& u) noexcept {
   result.status = status;
   result.u = u;
-  double objective = 0.0;
-  for (int a = 0; a < n; ++a) {
-    double hu = 0.0;
-    for (int b = 0; b < n; ++b) {
-      hu += problem->H(a, b) * u[b];
+  result.objective = internal::with_size(n, [&](auto size) {
+    constexpr int nn = size();
+    double objective = 0.0;
+    for (int a = 0; a < nn; ++a) {
+      double hu = 0.0;
+      for (int b = 0; b < nn; ++b) {
+        hu += problem->H(a, b) * u[b];
+      }
+      objective += u[a] * (0.5 * hu + problem->f[a]);
     }
-    objective += u[a] * (0.5 * hu + problem->f[a]);
-  }
-  result.objective = objective;
+    return objective;
+  });
   result.iterations = iterations;
   result.row_multipliers.head(problem->num_rows()).setZero();
   result.bound_multipliers.setZero(n);
@@ -488,6 +534,8 @@ Solver::Solver(Solver&&) noexcept = default;
 Solver& Solver::operator=(Solver&&) noexcept = default;
 
 const SolverSettings& Solver::settings() const noexcept { return workspace_->settings; }
+
+long Solver::box_prefix_starts() const noexcept { return workspace_->gi.box_prefix_starts(); }
 
 void Solver::reset() noexcept {
   Workspace& ws = *workspace_;
@@ -590,6 +638,7 @@ Status Solver::solve(const Problem& problem, Result& result) noexcept {
     ws.fill_point(result, Status::kInfeasible,
                   ws.gi.u().cwiseMax(problem.lower).cwiseMin(problem.upper));
   }
+  ws.bounds_first();
   ws.warm_mu = ws.mu;
   return result.status;
 }

@@ -22,6 +22,11 @@ struct SolverSettings {
   double feasibility_tolerance = 1e-10;
   /// Start from the previous solve's active set (when the problem shape is unchanged).
   bool warm_start = true;
+  /// With a warm start, keep the factors of the box bounds it holds (in a control loop the
+  /// slacks' lower bounds, every step) and start from their closed-form minimiser whenever H
+  /// and the set of bounds are unchanged; docs/design/qp-solver.md. false: always add them
+  /// one by one. Both give the optimum; they differ in rounding.
+  bool reuse_box_prefix = true;
 
   /// Throws cbfstl::Error naming the field and the value.
   void validate() const;
@@ -48,6 +53,10 @@ class Solver {
 
   /// Forgets the warm start.
   void reset() noexcept;
+
+  /// Solves so far that started from kept box-bound factors (SolverSettings::
+  /// reuse_box_prefix); for tests and benchmarks.
+  [[nodiscard]] long box_prefix_starts() const noexcept;
 
   [[nodiscard]] const SolverSettings& settings() const noexcept;
 

@@ -71,13 +71,13 @@ constexpr int kMaxBisections = 200;
 bool finite(double x) noexcept { return std::isfinite(x); }
 
 template <typename Derived>
-bool all_finite(const Eigen::DenseBase<Derived>& m) noexcept {
+bool all_finite(const Eigen::PlainObjectBase<Derived>& m) noexcept {
   // x * 0 is 0 for finite x and NaN for NaN and infinities: one branch for the whole block.
+  // A plain (dynamic-size) Eigen object stores its size() entries contiguously.
+  const double* data = m.data();
   double zero = 0.0;
-  for (Eigen::Index j = 0; j < m.cols(); ++j) {
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-      zero += m(i, j) * 0.0;
-    }
+  for (Eigen::Index k = 0; k < m.size(); ++k) {
+    zero += data[k] * 0.0;
   }
   return zero == 0.0;
 }

@@ -36,6 +36,14 @@ int run(const RunArguments& args) {
   options.duration = args.duration;
   options.dump_qp = args.dump_qp;
   options.step_time_column = !args.no_step_time;
+  const std::filesystem::path report_path = options.out_dir / "report.html";
+  if (!args.no_report) {
+    // From the run in memory (the same page `cbfstl report DIR` builds from the files),
+    // while the CSV files are written.
+    options.extra_output = [&](const io::RunData& data) {
+      report::write_report(data, report_path);
+    };
+  }
 
   io::RunOutcome outcome = io::run_scenario(scenario, options);
   for (const std::string& line : outcome.preflight) {
@@ -43,12 +51,7 @@ int run(const RunArguments& args) {
   }
   fmt::print("{}", io::summary_text(outcome.summary));
   for (const auto& path : outcome.written) fmt::print("wrote {}\n", path.string());
-  if (!args.no_report) {
-    // From the run in memory: the same page `cbfstl report DIR` builds from the files.
-    const std::filesystem::path report_path = options.out_dir / "report.html";
-    report::write_report(outcome.data, report_path);
-    fmt::print("wrote {}\n", report_path.string());
-  }
+  if (!args.no_report) fmt::print("wrote {}\n", report_path.string());
   if (!args.dump_qp.empty()) fmt::print("wrote {} ({} QPs)\n", args.dump_qp, outcome.qp_lines);
   write_video_if_requested(std::move(outcome.data), options.out_dir, args.video);
   return outcome.passed() ? 0 : 1;

@@ -1,6 +1,7 @@
 #include "cbfstl/io/run.hpp"
 
 #include <fstream>
+#include <future>
 #include <memory>
 
 #include "cbfstl/control/controller.hpp"
@@ -161,22 +162,13 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   data.trace = to_stl_trace(trace, names, input.columns);
   outcome.summary = summarize_run(input, trace, data.trace, names, metrics);
 
-  std::filesystem::create_directories(options.out_dir);
-  const std::filesystem::path trace_path = options.out_dir / "trace.csv";
-  const std::filesystem::path events_path = options.out_dir / "events.json";
-  const std::filesystem::path summary_path = options.out_dir / "summary.json";
-  write_trace_csv_file(trace_path, data.trace);
   // The JSON outputs are kept as parsed from the text written, so they equal what
   // read_run_data() reads back (numbers, key order, replaced invalid UTF-8).
   const std::string events_text =
       events_json(extract_events(trace, names, scenario.world, &scenario.crowd, metrics_settings));
-  write_file_atomically(events_path, events_text);
   data.events = nlohmann::json::parse(events_text);
   const std::string summary_text = summary_json(outcome.summary);
-  write_file_atomically(summary_path, summary_text);
   data.summary = nlohmann::json::parse(summary_text);
-  outcome.written = {trace_path, events_path, summary_path};
-
   // The static scene and the pedestrians over time, for the report and the video.
   SceneInput scene{.scenario = &scenario,
                    .runner = runner_settings,
@@ -184,14 +176,34 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
                    .tasks = mission ? scene_tasks(mission->specification_barrier(), names)
                                     : std::vector<SceneTask>{},
                    .spec_start = detected};
-  const std::filesystem::path scene_path = options.out_dir / "scene.json";
-  const std::filesystem::path people_path = options.out_dir / "people.csv";
   const std::string scene_text = scene_json(scene, trace);
-  write_file_atomically(scene_path, scene_text);
   data.scene = nlohmann::json::parse(scene_text);
   data.people = people_trace(scenario.crowd, trace);
-  write_trace_csv_file(people_path, data.people);
-  outcome.written.insert(outcome.written.end(), {scene_path, people_path});
+
+  std::filesystem::create_directories(options.out_dir);
+  const std::filesystem::path trace_path = options.out_dir / "trace.csv";
+  const std::filesystem::path events_path = options.out_dir / "events.json";
+  const std::filesystem::path summary_path = options.out_dir / "summary.json";
+  const std::filesystem::path scene_path = options.out_dir / "scene.json";
+  const std::filesystem::path people_path = options.out_dir / "people.csv";
+  // The two CSV files are most of the writing (number text and the wait for the disk): they
+  // go on a second thread while this one writes the JSON files and the caller's extra
+  // output. `data` is only read from here on. The future's get() rethrows a failure there.
+  std::future<void> csv = std::async(std::launch::async, [&] {
+    write_trace_csv_file(trace_path, data.trace);
+    write_trace_csv_file(people_path, data.people);
+  });
+  try {
+    write_file_atomically(events_path, events_text);
+    write_file_atomically(summary_path, summary_text);
+    write_file_atomically(scene_path, scene_text);
+    if (options.extra_output) options.extra_output(data);
+  } catch (...) {
+    csv.wait();  // the CSV files still end up complete or not at all
+    throw;
+  }
+  csv.get();
+  outcome.written = {trace_path, events_path, summary_path, scene_path, people_path};
   return outcome;
 }
 

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,10 @@ struct RunOptions {
   std::filesystem::path dump_qp;
   /// Write the wall-clock step_time_us column (the only non-deterministic column).
   bool step_time_column = true;
+  /// Called with the run's data after the JSON files are written, while trace.csv and
+  /// people.csv are still being written on a second thread (`cbfstl run` builds report.html
+  /// here). An exception from it propagates once the CSV files are complete.
+  std::function<void(const RunData&)> extra_output;
 };
 
 struct RunOutcome {

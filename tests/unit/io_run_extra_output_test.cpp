@@ -1,0 +1,81 @@
+// RunOptions::extra_output: run_scenario hands the caller the run's data while trace.csv and
+// people.csv are written on a second thread (`cbfstl run` builds report.html there). The
+// JSON files are complete when it is called, and a failure in it still leaves every output
+// complete, with no temporary file behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "cbfstl/io/run.hpp"
+#include "cbfstl/io/run_data.hpp"
+#include "cbfstl/io/scenario.hpp"
+
+namespace cbfstl::io {
+namespace {
+
+class RunExtraOutput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           (std::string("cbfstl-extra-output-") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    scenario_ = load_scenario(
+        (std::filesystem::path(CBFSTL_SOURCE_DIR) / "scenarios" / "reference.yaml").string());
+    options_.out_dir = dir_;
+    options_.duration = 10.0;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  [[nodiscard]] bool only_final_files() const {
+    for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
+      if (entry.path().string().find(".tmp.") != std::string::npos) return false;
+    }
+    return true;
+  }
+
+  std::filesystem::path dir_;
+  Scenario scenario_;
+  RunOptions options_;
+};
+
+TEST_F(RunExtraOutput, IsCalledOnceWithTheRunsDataAfterTheJsonFiles) {
+  int calls = 0;
+  std::size_t rows = 0;
+  bool json_written = false;
+  options_.extra_output = [&](const RunData& data) {
+    ++calls;
+    rows = data.trace.size();
+    json_written = std::filesystem::exists(dir_ / "events.json") &&
+                   std::filesystem::exists(dir_ / "summary.json") &&
+                   std::filesystem::exists(dir_ / "scene.json");
+  };
+  const RunOutcome outcome = run_scenario(scenario_, options_);
+  EXPECT_EQ(calls, 1);
+  EXPECT_TRUE(json_written);
+  EXPECT_EQ(rows, outcome.data.trace.size());
+  EXPECT_GT(rows, 100u);
+  EXPECT_EQ(outcome.written.size(), 5u);
+  // What the second thread wrote is complete and reads back as the data in memory.
+  const RunData files = read_run_data(dir_);
+  EXPECT_EQ(files.trace.size(), rows);
+  EXPECT_EQ(files.people.size(), rows);
+  EXPECT_TRUE(only_final_files());
+}
+
+TEST_F(RunExtraOutput, ItsFailurePropagatesOnceTheCsvFilesAreComplete) {
+  options_.extra_output = [](const RunData&) { throw std::runtime_error("report failed"); };
+  try {
+    static_cast<void>(run_scenario(scenario_, options_));
+    FAIL() << "expected the callback's exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "report failed");
+  }
+  EXPECT_NO_THROW(static_cast<void>(read_run_data(dir_)));
+  EXPECT_TRUE(only_final_files());
+}
+
+}  // namespace
+}  // namespace cbfstl::io

@@ -1,7 +1,8 @@
 // `cbfstl run` of the reference scenario without the process start, as the CLI does it by
 // default: load the YAML, simulate (150 s at 50 Hz), monitor the executed trace, write
-// trace.csv, events.json, summary.json, scene.json and people.csv, then report.html from the
-// run in memory. The NoReport variant is `cbfstl run --no-report`.
+// trace.csv, events.json, summary.json, scene.json and people.csv, and report.html from the
+// run in memory while the CSV files are written (RunOptions::extra_output). The NoReport
+// variant is `cbfstl run --no-report`.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -19,11 +20,15 @@ void run_reference(benchmark::State& state, bool with_report) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "cbfstl-bench-run";
   cbfstl::io::RunOptions options;
   options.out_dir = out;
+  if (with_report) {
+    options.extra_output = [&](const cbfstl::io::RunData& data) {
+      cbfstl::report::write_report(data, out / "report.html");
+    };
+  }
   int steps = 0;
   for (auto _ : state) {
     const cbfstl::io::Scenario scenario = cbfstl::io::load_scenario(source / "reference.yaml");
     const cbfstl::io::RunOutcome outcome = cbfstl::io::run_scenario(scenario, options);
-    if (with_report) cbfstl::report::write_report(outcome.data, out / "report.html");
     steps = outcome.summary.metrics.steps;
     benchmark::DoNotOptimize(steps);
   }

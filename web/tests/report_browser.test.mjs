@@ -136,21 +136,22 @@ try {
   const table = await page.locator("table.summary").boundingBox();
   check("verdict and checks within the first screen", verdict && table && verdict.y + verdict.height < 900 && table.y < 900 && box.y + box.height <= 900);
 
-  // A click on a chart moves the animation there.
+  // Hovering a chart fills in the legends of every chart (their cursors are synced); that must
+  // not move anything on the page, or the pointer ends up over something else.
   const over = page.locator("#chart-speed .u-over");
+  await over.scrollIntoViewIfNeeded();
   const plot = await over.boundingBox();
+  await page.mouse.move(plot.x + plot.width * 0.25, plot.y + plot.height / 2);
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  const hovered = await over.boundingBox();
+  check("hovering a chart moves no chart", hovered.x === plot.x && hovered.y === plot.y, `top ${plot.y} -> ${hovered.y}`);
+
+  // A click on a chart moves the animation there. The clock moves once the click is handled.
   const beforeClick = (await state()).time;
-  // Wait for the clock to move rather than read it at once. Under a loaded test suite the
-  // first click is sometimes not seen by the chart at all (not understood yet: see the
-  // closing note of 2026-12-16), so it is tried up to three times; each attempt is reported.
-  for (let attempt = 1; attempt <= 3; ++attempt) {
-    await over.click({ position: { x: plot.width * 0.25, y: plot.height / 2 } });
-    const moved = await page
-      .waitForFunction((t0) => window.cbfstlReport.state().time !== t0, beforeClick, { timeout: 5000 })
-      .then(() => true, () => false);
-    if (moved) break;
-    console.log(`note: chart click ${attempt} did not move the clock`);
-  }
+  await over.click({ position: { x: plot.width * 0.25, y: plot.height / 2 } });
+  await page
+    .waitForFunction((t0) => window.cbfstlReport.state().time !== t0, beforeClick, { timeout: 5000 })
+    .catch(() => {});
   const clicked = await state();
   const wanted = before.time + 0.25 * ((await page.evaluate(() => window.cbfstlReport.playback.endTime)) - before.time);
   check("a click on a chart moves the animation there", Math.abs(clicked.time - wanted) < 0.02 * wanted + 0.5, `t = ${clicked.time.toFixed(1)} s, expected about ${wanted.toFixed(1)} s`);

@@ -1,6 +1,8 @@
 #pragma once
 // The video's colours in one place, so that the scene, the agents and the legend agree.
-// Material-design tones: saturated for the moving agents, muted for the static scene.
+// Saturated for the moving agents, muted for the static scene. The agents and the FOV wedge
+// as well as the places and regions have the colours of the report (web/src/format.js,
+// COLORS), so that the two read alike.
 
 namespace cbfstl::video::internal {
 
@@ -20,16 +22,16 @@ inline constexpr Rgb kGrid = hex(0xe6e9ea);
 inline constexpr Rgb kWall = hex(0x37474f);
 inline constexpr Rgb kObstacleFill = hex(0xb0bec5);
 inline constexpr Rgb kObstacleEdge = hex(0x546e7a);
-inline constexpr Rgb kRegion = hex(0xf9a825);
-inline constexpr Rgb kPlace = hex(0x5d4037);
-inline constexpr Rgb kRobot = hex(0x1e88e5);
-inline constexpr Rgb kRobotEdge = hex(0x0d47a1);
-inline constexpr Rgb kUser = hex(0x8e24aa);
-inline constexpr Rgb kUserEdge = hex(0x4a148c);
-inline constexpr Rgb kPedestrian = hex(0xfb8c00);
-inline constexpr Rgb kPedestrianEdge = hex(0xbf360c);
-inline constexpr Rgb kFovInside = hex(0x43a047);
-inline constexpr Rgb kFovOutside = hex(0xe53935);
+inline constexpr Rgb kRegion = hex(0x1098ad);
+inline constexpr Rgb kPlace = hex(0x2b8a3e);
+inline constexpr Rgb kRobot = hex(0xe8590c);
+inline constexpr Rgb kRobotEdge = hex(0xa13a05);
+inline constexpr Rgb kUser = hex(0x1971c2);
+inline constexpr Rgb kUserEdge = hex(0x0b4b8a);
+inline constexpr Rgb kPedestrian = hex(0x7048e8);
+inline constexpr Rgb kPedestrianEdge = hex(0x4527a0);
+inline constexpr Rgb kFovInside = hex(0x2f9e44);
+inline constexpr Rgb kFovOutside = hex(0xe03131);
 inline constexpr Rgb kPanel = hex(0x263238);
 inline constexpr Rgb kPanelRule = hex(0x37474f);
 inline constexpr Rgb kText = hex(0xeceff1);

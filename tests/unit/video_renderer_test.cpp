@@ -48,9 +48,9 @@ class VideoRenderer : public ::testing::Test {
 };
 
 // The palette's colours (src/video/palette.hpp) as the test expects them on screen.
-constexpr Rgb kRobot{0x1e, 0x88, 0xe5};
-constexpr Rgb kUser{0x8e, 0x24, 0xaa};
-constexpr Rgb kPedestrian{0xfb, 0x8c, 0x00};
+constexpr Rgb kRobot{0xe8, 0x59, 0x0c};
+constexpr Rgb kUser{0x19, 0x71, 0xc2};
+constexpr Rgb kPedestrian{0x70, 0x48, 0xe8};
 
 TEST_F(VideoRenderer, TheRobotAndTheUserAreWhereTheTraceSays) {
   const RunFiles run = load_run_files(dir_.path());

@@ -41,8 +41,6 @@ class ConstraintSet {
   [[nodiscard]] double bound_value(int p) const noexcept {
     return p < m_ + n_ ? problem_->lower[p - m_] : problem_->upper[p - m_ - n_];
   }
-  /// The relative feasibility tolerance prepare() was given.
-  [[nodiscard]] double feasibility_tolerance() const noexcept { return tolerance_; }
   [[nodiscard]] bool is_zero_row(int i) const noexcept { return inv_norm_[i] == 0.0; }
   [[nodiscard]] double inv_norm(int i) const noexcept { return inv_norm_[i]; }
   /// For equality p: the cone it comes from, the row of C, the sign and 1/||C_j||.

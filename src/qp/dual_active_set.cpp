@@ -134,7 +134,8 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
     start_unconstrained<N>();
     save_pending = prefix > 0;
   }
-  // Called where the state is complete (no constraint half added).
+  // Called where the state is complete (no constraint half added): before each warm entry is
+  // looked at, and once the warm list is used up.
   auto save_once_prefix_done = [&] {
     if (save_pending && warm_pos == prefix) {
       save_prefix(set, warm, prefix);
@@ -146,7 +147,6 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
     // Choose a violated constraint: the warm ones first, then the most violated.
     int p = -1;
     bool from_warm = false;
-    save_once_prefix_done();
     while (warm_pos < num_warm && p < 0) {
       save_once_prefix_done();
       const int w = warm[warm_pos++];
@@ -161,7 +161,7 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
       }
     }
     if (p < 0) {
-      save_once_prefix_done();  // the warm list may end with skipped prefix entries
+      save_once_prefix_done();  // the warm list is used up (it may be all prefix)
       save_pending = false;     // past the prefix: what follows depends on the rows
       p = set.most_violated(u_, is_active_);
       if (p < 0) {

@@ -33,20 +33,6 @@ double row_norm2(const Problem& problem, int i) noexcept {
   return s;
 }
 
-double cone_norm(const Cone& cone, const Vector& u) noexcept {
-  const auto rows = cone.C.rows();
-  const auto cols = cone.C.cols();
-  double sum = 0.0;
-  for (Eigen::Index j = 0; j < rows; ++j) {
-    double r = cone.c[j];
-    for (Eigen::Index v = 0; v < cols; ++v) {
-      r += cone.C(j, v) * u[v];
-    }
-    sum += r * r;
-  }
-  return std::sqrt(sum);
-}
-
 }  // namespace
 
 double max_row_violation(const Problem& problem, const Vector& u) noexcept {
@@ -60,37 +46,11 @@ double max_row_violation(const Problem& problem, const Vector& u) noexcept {
   return worst;
 }
 
-double max_violation(const Problem& problem, const Vector& u, bool rows,
-                     const Eigen::VectorXd* inv_norm) noexcept {
-  double worst = 0.0;
-  if (rows) {
-    for (int i = 0; i < problem.num_rows(); ++i) {
-      double scale = 0.0;
-      if (inv_norm != nullptr) {
-        scale = (*inv_norm)[i];
-      } else {
-        const double norm = std::sqrt(row_norm2(problem, i));
-        scale = norm > 0.0 ? 1.0 / norm : 0.0;
-      }
-      const double gap = problem.b[i] - row_dot(problem, i, u);
-      worst = std::max(worst, scale > 0.0 ? gap * scale : gap);
-    }
-  }
-  for (int j = 0; j < problem.num_variables(); ++j) {
-    worst = std::max({worst, problem.lower[j] - u[j], u[j] - problem.upper[j]});
-  }
-  for (int k = 0; k < problem.num_cones(); ++k) {
-    const Cone& cone = problem.cones[static_cast<std::size_t>(k)];
-    worst = std::max(worst, cone_norm(cone, u) - cone.d);
-  }
-  return worst;
-}
-
 namespace {
 
-// ||C u + c|| with the number of variables fixed.
+// ||C u + c||, with the number of variables fixed.
 template <int N>
-double cone_norm_n(const Cone& cone, const std::array<double, N>& u) noexcept {
+double cone_norm(const Cone& cone, const std::array<double, N>& u) noexcept {
   double sum = 0.0;
   for (Eigen::Index j = 0; j < cone.C.rows(); ++j) {
     double r = cone.c[j];
@@ -104,26 +64,13 @@ double cone_norm_n(const Cone& cone, const std::array<double, N>& u) noexcept {
 
 template <int N>
 void compute_residuals_n(const Problem& problem, Result& result,
-                         const Eigen::VectorXd* inv_norm) noexcept {
+                         const Eigen::VectorXd& inv_norm) noexcept {
   constexpr int n = N;
   const int m = problem.num_rows();
   std::array<double, n> u{};
   for (int v = 0; v < n; ++v) {
     u[static_cast<std::size_t>(v)] = result.u[v];
   }
-  const double* inv = inv_norm != nullptr ? inv_norm->data() : nullptr;
-  // 1/||a_i|| (0 for a zero row), from the solver's scaling when it is given.
-  auto inverse_norm = [&](int i, const double* a) {
-    if (inv != nullptr) {
-      return inv[i];
-    }
-    double norm2 = 0.0;
-    for (int v = 0; v < n; ++v) {
-      norm2 += a[v] * a[v];
-    }
-    return norm2 > 0.0 ? 1.0 / std::sqrt(norm2) : 0.0;
-  };
-
   // Stationarity H u + f - A^T lambda - z + sum C^T w, relative to its largest term.
   std::array<double, kMaxVariables> stationarity{};
   double scale = 0.0;
@@ -138,12 +85,12 @@ void compute_residuals_n(const Problem& problem, Result& result,
 
   // Complementarity as the NCP function min(|multiplier|, |slack|), both relative; the
   // multipliers are relative to the largest, known only at the end, so the rows' pairs wait
-  // here (a solver result has at most n + equalities of them; more are checked again below).
-  constexpr int kKept = 2 * kMaxVariables;
-  std::array<double, kKept> pair_multiplier{};
-  std::array<double, kKept> pair_slack{};
+  // here. A solver result has a multiplier on at most n rows (its active set holds at most n
+  // constraints); more would make the complementarity unknown, reported as infinite.
+  std::array<double, kMaxVariables> pair_multiplier{};
+  std::array<double, kMaxVariables> pair_slack{};
   int pairs = 0;
-  bool more_pairs = false;
+  bool too_many_pairs = false;
 
   // One pass over the rows: the primal violation of every row and, for the rows with a
   // multiplier (few), their stationarity terms and complementarity pairs.
@@ -158,7 +105,7 @@ void compute_residuals_n(const Problem& problem, Result& result,
       dot += a[v] * u[static_cast<std::size_t>(v)];
     }
     const double b = problem.b[i];
-    const double s = inverse_norm(i, a);
+    const double s = inv_norm[i];
     const double gap = b - dot;
     primal = std::max(primal, s > 0.0 ? gap * s : gap);
     const double lambda = lambdas[i];
@@ -172,13 +119,13 @@ void compute_residuals_n(const Problem& problem, Result& result,
       stationarity[static_cast<std::size_t>(v)] -= term;
       scale = std::max(scale, std::abs(term));
     }
-    if (pairs < kKept) {
+    if (pairs < kMaxVariables) {
       pair_multiplier[static_cast<std::size_t>(pairs)] = lambda * norm;
       pair_slack[static_cast<std::size_t>(pairs)] =
           (dot - b + result.relaxation * norm) / (norm + std::abs(b));
       ++pairs;
     } else {
-      more_pairs = true;
+      too_many_pairs = true;
     }
   }
   for (int j = 0; j < n; ++j) {
@@ -193,7 +140,7 @@ void compute_residuals_n(const Problem& problem, Result& result,
   for (int k = 0; k < problem.num_cones(); ++k) {
     const auto ks = static_cast<std::size_t>(k);
     const Cone& cone = problem.cones[ks];
-    cone_norms[ks] = cone_norm_n<n>(cone, u);
+    cone_norms[ks] = cone_norm<n>(cone, u);
     primal = std::max(primal, cone_norms[ks] - cone.d);
     const auto& w = result.cone_duals[ks];
     if (w.size() != cone.C.rows() || result.cone_multipliers[ks] == 0.0) {
@@ -223,19 +170,6 @@ void compute_residuals_n(const Problem& problem, Result& result,
   for (int k = 0; k < pairs; ++k) {
     pair(pair_multiplier[static_cast<std::size_t>(k)], pair_slack[static_cast<std::size_t>(k)]);
   }
-  if (more_pairs) {
-    // Past the kept ones (not from the solver): every row with a multiplier, again.
-    a = problem.A.data();
-    for (int i = 0; i < m; ++i, a += stride) {
-      if (lambdas[i] != 0.0) {
-        const double s = inverse_norm(i, a);
-        const double norm = s > 0.0 ? 1.0 / s : 0.0;
-        pair(lambdas[i] * norm,
-             (row_dot(problem, i, result.u) - problem.b[i] + result.relaxation * norm) /
-                 (norm + std::abs(problem.b[i])));
-      }
-    }
-  }
   for (int j = 0; j < n; ++j) {
     const double z = result.bound_multipliers[j];
     if (z > 0.0) {
@@ -253,13 +187,13 @@ void compute_residuals_n(const Problem& problem, Result& result,
       pair(result.cone_multipliers[ks], (cone.d - cone_norms[ks]) / (1.0 + cone.d));
     }
   }
-  result.complementarity = comp;
+  result.complementarity = too_many_pairs ? std::numeric_limits<double>::infinity() : comp;
 }
 
 }  // namespace
 
 void compute_residuals(const Problem& problem, Result& result,
-                       const Eigen::VectorXd* inv_norm) noexcept {
+                       const Eigen::VectorXd& inv_norm) noexcept {
   with_size(problem.num_variables(),
             [&](auto size) { compute_residuals_n<size()>(problem, result, inv_norm); });
 }

@@ -108,7 +108,7 @@ struct Solver::Workspace {
   GiOutcome solve_level(int level) noexcept;
   GiOutcome solve_qp(double shift, bool rows) noexcept;
   double cone_gap(int k) noexcept;     // ||C_k u + c_k|| - d_k; the residual into `residual`
-  void cone_gradient(int k) noexcept;  // gradient[k] = C_k^T (C_k u + c_k)
+  void cone_gradient(int k) noexcept;  // gradient[k] = C_k^T residual, after cone_gap(k)
   void fill(Result& result, Status status, double relaxation) noexcept;
   void fill_point(Result& result, Status status, const Vector& u) noexcept;
   void set_point(Result& result, Status status, const Vector& u) noexcept;  // no residuals
@@ -259,7 +259,6 @@ double Solver::Workspace::cone_gap(int k) noexcept {
 }
 
 void Solver::Workspace::cone_gradient(int k) noexcept {
-  cone_gap(k);  // the residual C_k u + c_k
   const Cone& cone = problem->cones[static_cast<std::size_t>(k)];
   const int rows = static_cast<int>(cone.C.rows());
   Vector& g = gradient[static_cast<std::size_t>(k)];
@@ -397,6 +396,7 @@ GiOutcome Solver::Workspace::solve_level(int level) noexcept {
     for (int l = level + 1; l < num_soc; ++l) {
       const auto k2 = static_cast<std::size_t>(soc[static_cast<std::size_t>(l)]);
       if (mu[k2] > 0.0) {
+        cone_gap(static_cast<int>(k2));  // its residual at this u, for its gradient
         cone_gradient(static_cast<int>(k2));
         const double m12 = gi.reduced_product(gradient[ks], gradient[k2]);
         const double m22 = gi.reduced_product(gradient[k2], gradient[k2]);
@@ -449,7 +449,7 @@ GiOutcome Solver::Workspace::solve_qp(double shift, bool rows) noexcept {
 
 void Solver::Workspace::fill_point(Result& result, Status status, const Vector& u) noexcept {
   set_point(result, status, u);
-  internal::compute_residuals(*problem, result, &set.inv_norms());
+  internal::compute_residuals(*problem, result, set.inv_norms());
 }
 
 void Solver::Workspace::set_point(Result& result, Status status, const Vector& u) noexcept {
@@ -520,7 +520,7 @@ void Solver::Workspace::fill(Result& result, Status status, double relaxation) n
       result.active[static_cast<std::size_t>(result.num_active++)] = {ConstraintKind::kCone, k};
     }
   }
-  internal::compute_residuals(*problem, result, &set.inv_norms());
+  internal::compute_residuals(*problem, result, set.inv_norms());
 }
 
 Solver::Solver(const Capacity& capacity, const SolverSettings& settings) {

@@ -15,3 +15,9 @@ foreach(source IN LISTS _benches)
   target_link_libraries(bench_${name} PRIVATE cbfstl::cbfstl benchmark::benchmark cbfstl_warnings)
   target_compile_definitions(bench_${name} PRIVATE CBFSTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The whole-command benchmark spawns the tool built here.
+if(TARGET bench_io_run AND TARGET cbfstl_cli)
+  target_compile_definitions(bench_io_run PRIVATE CBFSTL_CLI="$<TARGET_FILE:cbfstl_cli>")
+  add_dependencies(bench_io_run cbfstl_cli)
+endif()

@@ -2,11 +2,18 @@
 // default: load the YAML, simulate (150 s at 50 Hz), monitor the executed trace, write
 // trace.csv, events.json, summary.json, scene.json and people.csv, and report.html from the
 // run in memory while the CSV files are written (RunOptions::extra_output). The NoReport
-// variant is `cbfstl run --no-report`.
+// variant is `cbfstl run --no-report`. BM_CbfstlRunProcess is the whole command as a user
+// types it, process start and exit included: `cbfstl run --out DIR`.
 #include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "cbfstl/io/run.hpp"
@@ -39,6 +46,32 @@ void run_reference(benchmark::State& state, bool with_report) {
 void BM_RunReferenceScenario(benchmark::State& state) { run_reference(state, true); }
 void BM_RunReferenceScenarioNoReport(benchmark::State& state) { run_reference(state, false); }
 
+// Runs `cbfstl run --out DIR` (the embedded reference scenario, report included) with its
+// output to /dev/null; an exit code other than 0 stops the benchmark with an error.
+void BM_CbfstlRunProcess(benchmark::State& state) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "cbfstl-bench-process";
+  std::string program = CBFSTL_CLI;
+  std::string run = "run";
+  std::string out_flag = "--out";
+  std::string out_dir = out.string();
+  std::array<char*, 5> argv{program.data(), run.data(), out_flag.data(), out_dir.data(), nullptr};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  for (auto _ : state) {
+    pid_t pid = 0;
+    int status = 0;
+    if (posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ) != 0 ||
+        waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      state.SkipWithError("cbfstl run failed");
+      break;
+    }
+  }
+  posix_spawn_file_actions_destroy(&actions);
+  std::filesystem::remove_all(out);
+}
+
 // Median and worst of 5 repetitions: the worst is what a CI job under load must budget for.
 void median_and_worst(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)
@@ -51,6 +84,7 @@ void median_and_worst(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_RunReferenceScenario)->Apply(median_and_worst);
 BENCHMARK(BM_RunReferenceScenarioNoReport)->Apply(median_and_worst);
+BENCHMARK(BM_CbfstlRunProcess)->Apply(median_and_worst);
 
 }  // namespace
 

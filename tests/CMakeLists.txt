@@ -63,6 +63,12 @@ foreach(kind unit property reference integration)
   endforeach()
 endforeach()
 
+# Tests of the command-line tool's own pieces (tests/unit/app_*): built from its sources.
+if(TARGET test_unit_app_huge_page_heap)
+  target_sources(test_unit_app_huge_page_heap PRIVATE ${PROJECT_SOURCE_DIR}/apps/cbfstl/huge_page_heap.cpp)
+  target_include_directories(test_unit_app_huge_page_heap PRIVATE ${PROJECT_SOURCE_DIR}/apps/cbfstl)
+endif()
+
 # Scripted tests (shell) live beside the kind they belong to: tests/<kind>/<name>.test.sh,
 # run with the build directory and the source directory as arguments.
 foreach(kind unit property reference integration)

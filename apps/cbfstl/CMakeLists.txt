@@ -9,11 +9,25 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_reference})
 file(READ ${_reference} CBFSTL_REFERENCE_YAML)
 configure_file(reference_scenario.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/reference_scenario.cpp @ONLY)
 
-add_executable(cbfstl_cli main.cpp monitor_command.cpp validate_command.cpp run_command.cpp
-                          report_command.cpp video_options.cpp lsan_suppressions.cpp
+add_executable(cbfstl_cli main.cpp huge_page_heap.cpp monitor_command.cpp validate_command.cpp
+                          run_command.cpp report_command.cpp video_options.cpp
+                          video_plugin_loader.cpp lsan_suppressions.cpp
                           ${CMAKE_CURRENT_BINARY_DIR}/reference_scenario.cpp)
 target_include_directories(cbfstl_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(cbfstl_cli PROPERTIES OUTPUT_NAME cbfstl)
-target_link_libraries(cbfstl_cli PRIVATE cbfstl::stl cbfstl::io cbfstl::report cbfstl::video CLI11::CLI11 fmt::fmt cbfstl_warnings)
-target_compile_definitions(cbfstl_cli PRIVATE CBFSTL_VERSION="${PROJECT_VERSION}")
+# No cbfstl::video here: Cairo and its libraries load with the plugin, only for --video.
+target_link_libraries(cbfstl_cli PRIVATE cbfstl::stl cbfstl::io cbfstl::report CLI11::CLI11 fmt::fmt
+                                         ${CMAKE_DL_LIBS} cbfstl_warnings)
+target_compile_definitions(cbfstl_cli PRIVATE CBFSTL_VERSION="${PROJECT_VERSION}"
+                           CBFSTL_INSTALLED_PLUGIN_DIR="../${CMAKE_INSTALL_LIBDIR}/cbfstl")
 install(TARGETS cbfstl_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The video plugin (video_plugin.hpp): beside the tool in the build tree, in LIBDIR/cbfstl
+# when installed; the tool finds it in either place.
+add_library(cbfstl_video_plugin MODULE video_plugin.cpp)
+target_include_directories(cbfstl_video_plugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(cbfstl_video_plugin PROPERTIES OUTPUT_NAME cbfstl-video PREFIX ""
+                      SUFFIX ".so" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(cbfstl_video_plugin PRIVATE cbfstl::video fmt::fmt cbfstl_warnings)
+add_dependencies(cbfstl_cli cbfstl_video_plugin)
+install(TARGETS cbfstl_video_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/cbfstl)

@@ -5,12 +5,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "huge_page_heap.hpp"
 #include "monitor_command.hpp"
 #include "report_command.hpp"
 #include "run_command.hpp"
 #include "validate_command.hpp"
 
 int main(int argc, char** argv) {
+  cbfstl::app::use_huge_page_heap();
   CLI::App app{"cbfstl: STL specifications and control barrier functions for social navigation",
                "cbfstl"};
   app.set_version_flag("--version", std::string("cbfstl ") + CBFSTL_VERSION);

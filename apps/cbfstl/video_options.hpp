@@ -1,26 +1,22 @@
 #pragma once
 // The video options shared by `cbfstl run` and `cbfstl report`: --video FILE, --video-fps,
-// --video-size; and rendering the run directory into FILE when asked.
+// --video-size; and rendering the run directory into FILE when asked. The rendering itself is
+// in the video plugin (video_plugin.hpp), loaded only when one of these options is given.
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <string>
 
 #include "cbfstl/io/run_data.hpp"
+#include "video_plugin.hpp"
 
 namespace cbfstl::app {
-
-struct VideoArguments {
-  std::string file;  // empty: no video
-  double fps = 25.0;
-  std::string size = "1280x720";
-};
 
 /// Adds --video, --video-fps and --video-size to `cmd`, stored in `args`.
 void add_video_options(CLI::App* cmd, VideoArguments& args);
 
 /// Renders the run in `run_dir` into args.file (nothing if empty) and prints what it wrote.
-/// Throws cbfstl::Error (bad size, ffmpeg missing or failing; the file is then left as it was).
+/// Throws cbfstl::Error (bad size, ffmpeg missing or failing, no plugin; the file is then left
+/// as it was).
 void write_video_if_requested(const std::filesystem::path& run_dir, const VideoArguments& args);
 
 /// The same for `run`, the outputs just written to `run_dir`, without reading them back.

@@ -160,25 +160,6 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   // report.
   RunData& data = outcome.data;
   data.trace = to_stl_trace(trace, names, input.columns);
-  outcome.summary = summarize_run(input, trace, data.trace, names, metrics);
-
-  // The JSON outputs are kept as parsed from the text written, so they equal what
-  // read_run_data() reads back (numbers, key order, replaced invalid UTF-8).
-  const std::string events_text =
-      events_json(extract_events(trace, names, scenario.world, &scenario.crowd, metrics_settings));
-  data.events = nlohmann::json::parse(events_text);
-  const std::string summary_text = summary_json(outcome.summary);
-  data.summary = nlohmann::json::parse(summary_text);
-  // The static scene and the pedestrians over time, for the report and the video.
-  SceneInput scene{.scenario = &scenario,
-                   .runner = runner_settings,
-                   .controller = controller_settings,
-                   .tasks = mission ? scene_tasks(mission->specification_barrier(), names)
-                                    : std::vector<SceneTask>{},
-                   .spec_start = detected};
-  const std::string scene_text = scene_json(scene, trace);
-  data.scene = nlohmann::json::parse(scene_text);
-  data.people = people_trace(scenario.crowd, trace);
 
   std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path trace_path = options.out_dir / "trace.csv";
@@ -186,23 +167,51 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   const std::filesystem::path summary_path = options.out_dir / "summary.json";
   const std::filesystem::path scene_path = options.out_dir / "scene.json";
   const std::filesystem::path people_path = options.out_dir / "people.csv";
-  // The two CSV files are most of the writing (number text and the wait for the disk): they
-  // go on a second thread while this one writes the JSON files and the caller's extra
-  // output. `data` is only read from here on. The future's get() rethrows a failure there.
-  std::future<void> csv = std::async(std::launch::async, [&] {
-    write_trace_csv_file(trace_path, data.trace);
-    write_trace_csv_file(people_path, data.people);
-  });
+  // trace.csv is most of the writing (number text and the wait for the disk): a second thread
+  // writes it as soon as its columns exist. Once the other outputs exist, a third writes
+  // people.csv and the JSON files while this one makes the caller's extra output (the report).
+  // Everything they read is only read from then on; a future's get() rethrows a failure there.
+  std::future<void> trace_file =
+      std::async(std::launch::async, [&] { write_trace_csv_file(trace_path, data.trace); });
+  std::future<void> other_files;
+  std::string events_text;
+  std::string summary_text;
+  std::string scene_text;
   try {
-    write_file_atomically(events_path, events_text);
-    write_file_atomically(summary_path, summary_text);
-    write_file_atomically(scene_path, scene_text);
+    outcome.summary = summarize_run(input, trace, data.trace, names, metrics);
+    // The JSON outputs are kept as parsed from the text written, so they equal what
+    // read_run_data() reads back (numbers, key order, replaced invalid UTF-8).
+    events_text = events_json(
+        extract_events(trace, names, scenario.world, &scenario.crowd, metrics_settings));
+    data.events = nlohmann::json::parse(events_text);
+    summary_text = summary_json(outcome.summary);
+    data.summary = nlohmann::json::parse(summary_text);
+    // The static scene and the pedestrians over time, for the report and the video.
+    SceneInput scene{.scenario = &scenario,
+                     .runner = runner_settings,
+                     .controller = controller_settings,
+                     .tasks = mission ? scene_tasks(mission->specification_barrier(), names)
+                                      : std::vector<SceneTask>{},
+                     .spec_start = detected};
+    scene_text = scene_json(scene, trace);
+    data.scene = nlohmann::json::parse(scene_text);
+    data.people = people_trace(scenario.crowd, trace);
+
+    other_files = std::async(std::launch::async, [&] {
+      write_trace_csv_file(people_path, data.people);
+      write_file_atomically(events_path, events_text);
+      write_file_atomically(summary_path, summary_text);
+      write_file_atomically(scene_path, scene_text);
+    });
     if (options.extra_output) options.extra_output(data);
   } catch (...) {
-    csv.wait();  // the CSV files still end up complete or not at all
+    // Whatever failed here, the files being written still end up complete or not at all.
+    trace_file.wait();
+    if (other_files.valid()) other_files.wait();
     throw;
   }
-  csv.get();
+  trace_file.get();
+  other_files.get();
   outcome.written = {trace_path, events_path, summary_path, scene_path, people_path};
   return outcome;
 }

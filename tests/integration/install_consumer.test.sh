@@ -21,3 +21,10 @@ cmake --build "$work/build" >/dev/null
 output=$("$work/build/consumer")
 echo "$output"
 [ "$output" = "cbfstl 0.1.0: solved" ]
+
+# The installed tool finds its video plugin in the installed library directory.
+code=0
+"$work/prefix/bin/cbfstl" run --out "$work/run" --duration 1 --no-report \
+  --video "$work/run.mp4" --video-size 320x240 >"$work/run.txt" 2>"$work/run.err" || code=$?
+[ "$code" -le 1 ] || { echo "installed cbfstl run --video exited $code: $(cat "$work/run.err")"; exit 1; }
+grep -q "wrote $work/run.mp4 (" "$work/run.txt" || { echo "no video from the installed tool"; exit 1; }

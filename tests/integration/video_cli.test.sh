@@ -56,4 +56,21 @@ code=$?
 set -e
 [ "$code" -eq 2 ] || fail "avi exited $code, expected 2"
 grep -q "'.avi' is not supported" "$work/err.txt" || fail "avi: $(cat "$work/err.txt")"
+
+# The video lives in a plugin loaded only for --video: the tool itself does not link Cairo,
+# and without the plugin beside it (or installed) --video fails clearly, exit 2.
+ldd "$cbfstl" | grep -q libcairo && fail "cbfstl links Cairo; it should load it with the plugin"
+mkdir "$work/alone"
+cp "$cbfstl" "$work/alone/cbfstl"
+set +e
+"$work/alone/cbfstl" run --out "$work/run3" --duration 1 --no-report --video "$work/none.mp4" \
+  >/dev/null 2>"$work/err.txt"
+code=$?
+set -e
+[ "$code" -eq 2 ] || fail "no plugin exited $code, expected 2"
+grep -q "video support is not available" "$work/err.txt" || fail "no plugin: $(cat "$work/err.txt")"
+grep -q "$work/alone/cbfstl-video.so: not found" "$work/err.txt" || fail "no plugin: $(cat "$work/err.txt")"
+[ ! -e "$work/none.mp4" ] || fail "a video was written without the plugin"
+"$work/alone/cbfstl" run --out "$work/run3" --duration 1 --no-report >/dev/null 2>&1 || [ $? -eq 1 ] \
+  || fail "a run without --video needs the plugin"
 echo "video CLI: ok"

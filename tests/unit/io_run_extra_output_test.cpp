@@ -1,6 +1,6 @@
-// RunOptions::extra_output: run_scenario hands the caller the run's data while trace.csv and
-// people.csv are written on a second thread (`cbfstl run` builds report.html there). The
-// JSON files are complete when it is called, and a failure in it still leaves every output
+// RunOptions::extra_output: run_scenario hands the caller the run's data, final, while other
+// threads write the files (`cbfstl run` builds report.html there). It is called once, the
+// data equals what the files read back, and a failure in it still leaves every output
 // complete, with no temporary file behind.
 #include <gtest/gtest.h>
 
@@ -41,27 +41,35 @@ class RunExtraOutput : public ::testing::Test {
   RunOptions options_;
 };
 
-TEST_F(RunExtraOutput, IsCalledOnceWithTheRunsDataAfterTheJsonFiles) {
+TEST_F(RunExtraOutput, IsCalledOnceWithTheRunsFinalData) {
   int calls = 0;
   std::size_t rows = 0;
-  bool json_written = false;
+  std::size_t people_rows = 0;
+  nlohmann::json summary;
+  nlohmann::json events;
+  nlohmann::json scene;
   options_.extra_output = [&](const RunData& data) {
     ++calls;
     rows = data.trace.size();
-    json_written = std::filesystem::exists(dir_ / "events.json") &&
-                   std::filesystem::exists(dir_ / "summary.json") &&
-                   std::filesystem::exists(dir_ / "scene.json");
+    people_rows = data.people.size();
+    summary = data.summary;
+    events = data.events;
+    scene = data.scene;
   };
   const RunOutcome outcome = run_scenario(scenario_, options_);
   EXPECT_EQ(calls, 1);
-  EXPECT_TRUE(json_written);
   EXPECT_EQ(rows, outcome.data.trace.size());
   EXPECT_GT(rows, 100u);
   EXPECT_EQ(outcome.written.size(), 5u);
-  // What the second thread wrote is complete and reads back as the data in memory.
+  // What the other threads wrote is complete and reads back as the data the callback saw.
   const RunData files = read_run_data(dir_);
   EXPECT_EQ(files.trace.size(), rows);
+  EXPECT_EQ(files.people.size(), people_rows);
   EXPECT_EQ(files.people.size(), rows);
+  EXPECT_EQ(files.summary, summary);
+  EXPECT_EQ(files.events, events);
+  EXPECT_EQ(files.scene, scene);
+  EXPECT_FALSE(summary.empty());
   EXPECT_TRUE(only_final_files());
 }
 

@@ -30,9 +30,9 @@ struct RunOptions {
   std::filesystem::path dump_qp;
   /// Write the wall-clock step_time_us column (the only non-deterministic column).
   bool step_time_column = true;
-  /// Called with the run's data after the JSON files are written, while trace.csv and
-  /// people.csv are still being written on a second thread (`cbfstl run` builds report.html
-  /// here). An exception from it propagates once the CSV files are complete.
+  /// Called once with the run's data, all of it final, while other threads write the five
+  /// files (`cbfstl run` builds report.html here); it must not expect any of them to exist
+  /// yet. An exception from it propagates once every file is complete.
   std::function<void(const RunData&)> extra_output;
 };
 

@@ -23,8 +23,9 @@ std::vector<std::filesystem::path> candidates() {
 const VideoPlugin& load() {
   std::string tried;
   for (const std::filesystem::path& path : candidates()) {
-    if (!std::filesystem::exists(path)) {
-      tried += "\n  " + path.string() + ": not found";
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) {
+      tried += "\n  " + path.string() + ": " + (error ? error.message() : "not found");
       continue;
     }
     // Kept loaded until the process ends: the tool may call it again (run, then report).

@@ -18,8 +18,10 @@ set_target_properties(cbfstl_cli PROPERTIES OUTPUT_NAME cbfstl)
 # No cbfstl::video here: Cairo and its libraries load with the plugin, only for --video.
 target_link_libraries(cbfstl_cli PRIVATE cbfstl::stl cbfstl::io cbfstl::report CLI11::CLI11 fmt::fmt
                                          ${CMAKE_DL_LIBS} cbfstl_warnings)
+# Where the installed plugin is, relative to the installed tool (whatever BINDIR and LIBDIR are).
+file(RELATIVE_PATH _plugin_dir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/cbfstl)
 target_compile_definitions(cbfstl_cli PRIVATE CBFSTL_VERSION="${PROJECT_VERSION}"
-                           CBFSTL_INSTALLED_PLUGIN_DIR="../${CMAKE_INSTALL_LIBDIR}/cbfstl")
+                           CBFSTL_INSTALLED_PLUGIN_DIR="${_plugin_dir}")
 install(TARGETS cbfstl_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The video plugin (video_plugin.hpp): beside the tool in the build tree, in LIBDIR/cbfstl

@@ -4,20 +4,10 @@
 #include <cstdint>
 #include <cstdlib>
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define CBFSTL_SANITIZED_HEAP 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define CBFSTL_SANITIZED_HEAP 1
-#endif
-
-#if defined(__GLIBC__) && defined(__linux__) && !defined(CBFSTL_SANITIZED_HEAP)
+#if defined(CBFSTL_HUGE_PAGE_HEAP)
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
-#define CBFSTL_HUGE_PAGE_HEAP 1
 #endif
 
 namespace cbfstl::app {
@@ -49,12 +39,13 @@ void use_huge_page_heap() noexcept {
   const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
   const std::uintptr_t heap_start = before - mallinfo2().arena;
   void* probe = std::malloc(std::size_t{1} << 20);
+  if (probe == nullptr) return;
   std::free(probe);  // stays in the heap: below the trim threshold
   const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
   const std::uintptr_t begin =
       std::max(before & ~(kHugePage - 1), (heap_start + kHugePage - 1) & ~(kHugePage - 1));
   const std::uintptr_t end = after & ~(kHugePage - 1);
-  if (probe == nullptr || end <= begin) return;
+  if (end <= begin) return;
   // Advice only: if the kernel refuses, the pages are ordinary ones.
   (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 }

@@ -14,18 +14,6 @@
 
 namespace {
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitizedHeap = true;
-#else
-constexpr bool kSanitizedHeap = false;
-#endif
-#elif defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitizedHeap = true;
-#else
-constexpr bool kSanitizedHeap = false;
-#endif
-
 struct Mapping {
   std::uintptr_t begin = 0;
   std::uintptr_t end = 0;
@@ -58,7 +46,9 @@ bool transparent_huge_pages_available() {
 }
 
 TEST(HugePageHeap, BigBuffersComeFromTheAdvisedHeap) {
-  if (kSanitizedHeap) GTEST_SKIP() << "the sanitizer's allocator replaces glibc's malloc";
+  if (!cbfstl::app::kCanTuneHeap) {
+    GTEST_SKIP() << "no glibc malloc to tune (a sanitizer's allocator or another C library)";
+  }
   if (!transparent_huge_pages_available()) GTEST_SKIP() << "transparent huge pages are off";
   cbfstl::app::use_huge_page_heap();
 

@@ -1,7 +1,9 @@
 #include "qp/constraint_set.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "qp/fixed_size.hpp"
@@ -13,8 +15,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 ConstraintSet::ConstraintSet(const Capacity& capacity)
-    : inv_norm_(Eigen::VectorXd::Zero(capacity.max_rows)),
-      rhs_(Eigen::VectorXd::Zero(capacity.max_rows)) {}
+    : norm2_(Eigen::VectorXd::Zero(capacity.max_rows)),
+      inv_norm_(Eigen::VectorXd::Zero(capacity.max_rows)) {}
 
 bool ConstraintSet::prepare(const Problem& problem, double tolerance) noexcept {
   problem_ = &problem;
@@ -23,8 +25,10 @@ bool ConstraintSet::prepare(const Problem& problem, double tolerance) noexcept {
   tolerance_ = tolerance;
   shift_ = 0.0;
   rows_enabled_ = true;
-  // A NaN or infinity in a row makes its norm non-finite; in b, the sum below.
+  scan_valid_ = false;
+  // A NaN or infinity in a row makes its squared norm non-finite; in b, the sum below.
   double check = 0.0;
+  double zero_rows = -kInf;
   with_size(n_, [&](auto size) {
     constexpr int n = size();
     const double* a = problem.A.data();
@@ -34,13 +38,16 @@ bool ConstraintSet::prepare(const Problem& problem, double tolerance) noexcept {
       for (int v = 0; v < n; ++v) {
         norm2 += a[v] * a[v];
       }
-      const double norm = std::sqrt(norm2);
-      check += norm + problem.b[i];
-      inv_norm_[i] = norm > 0.0 ? 1.0 / norm : 0.0;
-      rhs_[i] = problem.b[i] * inv_norm_[i];
+      check += norm2 + problem.b[i];
+      norm2_[i] = norm2;
+      inv_norm_[i] = norm2 > 0.0 ? -1.0 : 0.0;
+      if (norm2 == 0.0) {
+        zero_rows = std::max(zero_rows, problem.b[i]);
+      }
     }
   });
   finite_rows_ = std::isfinite(check);
+  zero_row_violation_ = zero_rows;
   bool consistent = true;
   num_equalities_ = 0;
   for (int k = 0; k < problem.num_cones(); ++k) {
@@ -79,7 +86,7 @@ double ConstraintSet::row_dot(int i, const Vector& u) const noexcept {
 
 void ConstraintSet::normal(int p, double* out) const noexcept {
   if (p < m_) {
-    const double s = inv_norm_[p];
+    const double s = inv_norm(p);
     for (int v = 0; v < n_; ++v) {
       out[v] = problem_->A(p, v) * s;
     }
@@ -101,10 +108,12 @@ void ConstraintSet::normal(int p, double* out) const noexcept {
 
 double ConstraintSet::slack(int p, const Vector& u) const noexcept {
   if (p < m_) {
-    if (!rows_enabled_ || inv_norm_[p] == 0.0) {
+    if (!rows_enabled_ || is_zero_row(p)) {
       return kInf;
     }
-    return row_dot(p, u) * inv_norm_[p] - rhs_[p] + shift_;
+    // The same rounding as the scan's (most_violated): the method compares the two.
+    const double inv = inv_norm(p);
+    return row_dot(p, u) * inv - problem_->b[p] * inv + shift_;
   }
   if (p < m_ + n_) {
     const int j = p - m_;
@@ -125,7 +134,7 @@ double ConstraintSet::slack(int p, const Vector& u) const noexcept {
 double ConstraintSet::tolerance(int p) const noexcept {
   double rhs = 0.0;
   if (p < m_) {
-    rhs = rhs_[p] - shift_;
+    rhs = problem_->b[p] * inv_norm(p) - shift_;
   } else if (p < m_ + n_) {
     rhs = problem_->lower[p - m_];
   } else if (p < m_ + 2 * n_) {
@@ -155,6 +164,10 @@ int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& activ
     // The scan dominates large problems: raw rows, the size a compile-time constant.
     const double* a = problem_->A.data();
     const Eigen::Index stride = problem_->A.cols();
+    // Each row's unrelaxed slack is at hand here: the least of them (or 0 when all hold) is
+    // the row violation of the answer once this scan finds nothing violated
+    // (scanned_row_violation).
+    double least = 0.0;
     with_size(n_, [&](auto size) {
       constexpr int n = size();
       std::array<double, n> x{};
@@ -166,11 +179,19 @@ int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& activ
         for (int v = 0; v < n; ++v) {
           s += a[v] * x[static_cast<std::size_t>(v)];
         }
-        if (inv_norm_[i] != 0.0) {
-          consider(i, s * inv_norm_[i] - rhs_[i] + shift_);
+        // A row that holds unscaled holds scaled: only a violated row needs its norm.
+        const double gap = s - problem_->b[i];
+        if (gap < 0.0 && norm2_[i] != 0.0) {
+          const double inv = inv_norm(i);
+          const double unrelaxed = s * inv - problem_->b[i] * inv;
+          least = std::min(least, unrelaxed);
+          consider(i, unrelaxed + shift_);
         }
       }
     });
+    scan_u_ = u;
+    scan_violation_ = std::max(-least, zero_row_violation_);
+    scan_valid_ = true;
   }
   for (int j = 0; j < n_; ++j) {
     consider(m_ + j, u[j] - problem_->lower[j]);
@@ -182,5 +203,21 @@ int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& activ
   }
   return best;
 }
+
+const Eigen::VectorXd& ConstraintSet::inv_norms() noexcept {
+  for (int i = 0; i < m_; ++i) {
+    static_cast<void>(inv_norm(i));
+  }
+  return inv_norm_;
+}
+
+bool ConstraintSet::scanned_at(const Vector& u) const noexcept {
+  // Bit for bit: the scan's numbers hold for exactly that point.
+  return scan_valid_ && scan_u_.size() == u.size() &&
+         std::memcmp(scan_u_.data(), u.data(), static_cast<std::size_t>(u.size()) * sizeof(double)) ==
+             0;
+}
+
+double ConstraintSet::scanned_row_violation() const noexcept { return scan_violation_; }
 
 }  // namespace cbfstl::qp::internal

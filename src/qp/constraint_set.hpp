@@ -7,6 +7,7 @@
 /// [m + n, m + 2n), cone equalities [m + 2n, m + 2n + num_equalities).
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "cbfstl/qp/problem.hpp"
@@ -19,12 +20,17 @@ class ConstraintSet {
  public:
   explicit ConstraintSet(const Capacity& capacity);
 
-  /// Scales the rows and collects the cone equalities of `problem` (validated except for the
+  /// Takes the rows and collects the cone equalities of `problem` (validated except for the
   /// finiteness of A and b, checked here: false from finite_rows()). Returns false when a
-  /// cone equality reads 0 = c_j != 0 (the hard constraints are empty).
+  /// cone equality reads 0 = c_j != 0 (the hard constraints are empty). A row's scale
+  /// 1/||a_i|| is computed when first needed: at an answer most rows hold with room to
+  /// spare and never need it.
   bool prepare(const Problem& problem, double tolerance) noexcept;
   [[nodiscard]] bool finite_rows() const noexcept { return finite_rows_; }
-  [[nodiscard]] const Eigen::VectorXd& inv_norms() const noexcept { return inv_norm_; }
+  /// 1/||a_i|| of every row (0 for a zero row), all computed.
+  [[nodiscard]] const Eigen::VectorXd& inv_norms() noexcept;
+  /// The same as far as computed so far (inv_norm(i) was called): -1 for the other rows.
+  [[nodiscard]] const Eigen::VectorXd& known_inv_norms() const noexcept { return inv_norm_; }
 
   /// Relaxes every row to a~_i u >= b~_i - shift (scaled units).
   void set_shift(double shift) noexcept { shift_ = shift; }
@@ -41,8 +47,14 @@ class ConstraintSet {
   [[nodiscard]] double bound_value(int p) const noexcept {
     return p < m_ + n_ ? problem_->lower[p - m_] : problem_->upper[p - m_ - n_];
   }
-  [[nodiscard]] bool is_zero_row(int i) const noexcept { return inv_norm_[i] == 0.0; }
-  [[nodiscard]] double inv_norm(int i) const noexcept { return inv_norm_[i]; }
+  [[nodiscard]] bool is_zero_row(int i) const noexcept { return norm2_[i] == 0.0; }
+  /// 1/||a_i||, 0 for a zero row.
+  [[nodiscard]] double inv_norm(int i) const noexcept {
+    if (inv_norm_[i] < 0.0) {
+      inv_norm_[i] = 1.0 / std::sqrt(norm2_[i]);
+    }
+    return inv_norm_[i];
+  }
   /// For equality p: the cone it comes from, the row of C, the sign and 1/||C_j||.
   [[nodiscard]] int equality_cone(int p) const noexcept { return eq_cone_[eq(p)]; }
   [[nodiscard]] int equality_row(int p) const noexcept { return eq_row_[eq(p)]; }
@@ -62,6 +74,14 @@ class ConstraintSet {
   /// The most violated constraint with active[p] == 0, or -1 when all hold.
   [[nodiscard]] int most_violated(const Vector& u, const std::vector<char>& active) noexcept;
 
+  /// Whether the last most_violated() scan of the enabled rows (since prepare) was at
+  /// exactly this u. The solver's final scan is at its answer, so the answer's row
+  /// violation need not be computed again.
+  [[nodiscard]] bool scanned_at(const Vector& u) const noexcept;
+  /// At the u of that scan: the largest violation of all rows, each in its residual units
+  /// (non-zero rows scaled by 1/||a_i|| and unrelaxed, zero rows b_i), or 0 when all hold.
+  [[nodiscard]] double scanned_row_violation() const noexcept;
+
  private:
   [[nodiscard]] int eq(int p) const noexcept { return p - m_ - 2 * n_; }
   [[nodiscard]] double row_dot(int i, const Vector& u) const noexcept;  // a_i^T u, unscaled
@@ -73,8 +93,13 @@ class ConstraintSet {
   double shift_ = 0.0;
   bool rows_enabled_ = true;
   bool finite_rows_ = true;
-  Eigen::VectorXd inv_norm_;  // 1/||a_i||, 0 for a zero row
-  Eigen::VectorXd rhs_;       // b_i/||a_i||
+  double zero_row_violation_ = 0.0;  // largest b_i of a zero row, -infinity for none
+  bool scan_valid_ = false;          // scan_u_ and scan_violation_ are from this problem
+  Vector scan_u_;
+  double scan_violation_ = 0.0;
+  Eigen::VectorXd norm2_;  // ||a_i||^2
+  // 1/||a_i|| (0 for a zero row), or -1 until first needed: a cache, filled by const readers.
+  mutable Eigen::VectorXd inv_norm_;
   int num_equalities_ = 0;
   std::array<std::array<double, kMaxVariables>, kMaxEqualities> eq_normal_{};
   std::array<double, kMaxEqualities> eq_rhs_{};

@@ -63,8 +63,8 @@ double cone_norm(const Cone& cone, const std::array<double, N>& u) noexcept {
 }
 
 template <int N>
-void compute_residuals_n(const Problem& problem, Result& result,
-                         const Eigen::VectorXd& inv_norm) noexcept {
+void compute_residuals_n(const Problem& problem, Result& result, const Eigen::VectorXd& inv_norm,
+                         const double* row_violation) noexcept {
   constexpr int n = N;
   const int m = problem.num_rows();
   std::array<double, n> u{};
@@ -92,26 +92,22 @@ void compute_residuals_n(const Problem& problem, Result& result,
   int pairs = 0;
   bool too_many_pairs = false;
 
-  // One pass over the rows: the primal violation of every row and, for the rows with a
-  // multiplier (few), their stationarity terms and complementarity pairs.
   double primal = 0.0;
   double largest = 1.0;  // largest multiplier (rows scaled by ||a_i||)
   const Eigen::Index stride = problem.A.cols();
-  const double* a = problem.A.data();
   const double* lambdas = result.row_multipliers.data();
-  for (int i = 0; i < m; ++i, a += stride) {
+  auto row_dot = [&](const double* a) {
     double dot = 0.0;
     for (int v = 0; v < n; ++v) {
       dot += a[v] * u[static_cast<std::size_t>(v)];
     }
+    return dot;
+  };
+  // Row i with a multiplier: its stationarity terms and its complementarity pair.
+  auto multiplier_row = [&](int i, const double* a, double dot) {
+    const double lambda = lambdas[i];
     const double b = problem.b[i];
     const double s = inv_norm[i];
-    const double gap = b - dot;
-    primal = std::max(primal, s > 0.0 ? gap * s : gap);
-    const double lambda = lambdas[i];
-    if (lambda == 0.0) {
-      continue;
-    }
     const double norm = s > 0.0 ? 1.0 / s : 0.0;
     largest = std::max(largest, std::abs(lambda) * norm);
     for (int v = 0; v < n; ++v) {
@@ -126,6 +122,29 @@ void compute_residuals_n(const Problem& problem, Result& result,
       ++pairs;
     } else {
       too_many_pairs = true;
+    }
+  };
+  if (row_violation != nullptr) {
+    // The rows' violation is known: only the rows the active set lists carry a multiplier.
+    primal = std::max(primal, *row_violation);
+    for (int k = 0; k < result.num_active; ++k) {
+      const ActiveConstraint& c = result.active[static_cast<std::size_t>(k)];
+      if (c.kind == ConstraintKind::kRow && lambdas[c.index] != 0.0) {
+        const double* a = problem.A.data() + static_cast<Eigen::Index>(c.index) * stride;
+        multiplier_row(c.index, a, row_dot(a));
+      }
+    }
+  } else {
+    // One pass over the rows: the violation of every row and the rows with a multiplier.
+    const double* a = problem.A.data();
+    for (int i = 0; i < m; ++i, a += stride) {
+      const double dot = row_dot(a);
+      const double s = inv_norm[i];
+      const double gap = problem.b[i] - dot;
+      primal = std::max(primal, s > 0.0 ? gap * s : gap);
+      if (lambdas[i] != 0.0) {
+        multiplier_row(i, a, dot);
+      }
     }
   }
   for (int j = 0; j < n; ++j) {
@@ -192,10 +211,11 @@ void compute_residuals_n(const Problem& problem, Result& result,
 
 }  // namespace
 
-void compute_residuals(const Problem& problem, Result& result,
-                       const Eigen::VectorXd& inv_norm) noexcept {
-  with_size(problem.num_variables(),
-            [&](auto size) { compute_residuals_n<size()>(problem, result, inv_norm); });
+void compute_residuals(const Problem& problem, Result& result, const Eigen::VectorXd& inv_norm,
+                       const double* row_violation) noexcept {
+  with_size(problem.num_variables(), [&](auto size) {
+    compute_residuals_n<size()>(problem, result, inv_norm, row_violation);
+  });
 }
 
 }  // namespace cbfstl::qp::internal

@@ -14,7 +14,11 @@ namespace cbfstl::qp::internal {
 /// Fills result.primal_residual, dual_residual and complementarity of a result as the solver
 /// fills it (a multiplier on at most n rows); the rows are taken as relaxed by
 /// result.relaxation for the dual quantities. `inv_norm` holds 1/||a_i|| (0 for zero rows).
-void compute_residuals(const Problem& problem, Result& result,
-                       const Eigen::VectorXd& inv_norm) noexcept;
+/// `row_violation`, when given, is the rows' part of primal_residual at result.u, already
+/// known (ConstraintSet::scanned_row_violation); the rows are then visited only where
+/// result.active lists them, so it must list every row with a multiplier, and `inv_norm` is
+/// read only there.
+void compute_residuals(const Problem& problem, Result& result, const Eigen::VectorXd& inv_norm,
+                       const double* row_violation = nullptr) noexcept;
 
 }  // namespace cbfstl::qp::internal

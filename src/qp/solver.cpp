@@ -520,7 +520,15 @@ void Solver::Workspace::fill(Result& result, Status status, double relaxation) n
       result.active[static_cast<std::size_t>(result.num_active++)] = {ConstraintKind::kCone, k};
     }
   }
-  internal::compute_residuals(*problem, result, set.inv_norms());
+  // The method's last scan of the rows was at this u (it found none violated) and measured
+  // their violation on the way; the residuals then read the norms of the active rows only,
+  // computed above.
+  if (set.scanned_at(result.u)) {
+    const double row_violation = set.scanned_row_violation();
+    internal::compute_residuals(*problem, result, set.known_inv_norms(), &row_violation);
+  } else {
+    internal::compute_residuals(*problem, result, set.inv_norms());
+  }
 }
 
 Solver::Solver(const Capacity& capacity, const SolverSettings& settings) {

@@ -2,6 +2,7 @@
 // KKT conditions of every solve checked independently from the returned multipliers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cbfstl/qp/solver.hpp"
@@ -37,6 +38,25 @@ Problem without_violated_zero_rows(const Problem& problem) {
   return out;
 }
 
+// result.primal_residual by its definition (result.hpp), from the problem and result.u alone:
+// the solver takes the rows' share from its last scan, and this checks that it is the same.
+double primal_residual_by_definition(const Problem& problem, const Vector& u) {
+  double worst = 0.0;
+  for (int i = 0; i < problem.num_rows(); ++i) {
+    const double norm = problem.A.row(i).norm();
+    const double gap = problem.b[i] - (problem.A.row(i) * u).value();
+    worst = std::max(worst, norm > 0.0 ? gap / norm : gap);
+  }
+  for (int j = 0; j < problem.num_variables(); ++j) {
+    worst = std::max({worst, problem.lower[j] - u[j], u[j] - problem.upper[j]});
+  }
+  for (int k = 0; k < problem.num_cones(); ++k) {
+    const Cone& cone = problem.cones[static_cast<std::size_t>(k)];
+    worst = std::max(worst, (cone.C * u + cone.c).norm() - cone.d);
+  }
+  return worst;
+}
+
 void check_one(const Problem& problem, Solver& solver, Result& result, int index, Tally& tally,
                bool check_least_violation) {
   const Status status = solver.solve(problem, result);
@@ -60,6 +80,9 @@ void check_one(const Problem& problem, Solver& solver, Result& result, int index
     }
   }
   const auto report = testing::check_kkt(problem, result);
+  const double primal = primal_residual_by_definition(problem, result.u);
+  EXPECT_NEAR(result.primal_residual, primal, 1e-12 * (1.0 + std::abs(primal)))
+      << "problem " << index;
   bool ok = report.ok(kKkt) && status != Status::kIterationLimit && status != Status::kInvalidInput;
   ok = ok && (status == Status::kSolved) == ref.feasible;
   EXPECT_TRUE(ok) << "problem " << index << ": status " << to_string(status) << ", reference "

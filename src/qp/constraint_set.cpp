@@ -214,8 +214,8 @@ const Eigen::VectorXd& ConstraintSet::inv_norms() noexcept {
 bool ConstraintSet::scanned_at(const Vector& u) const noexcept {
   // Bit for bit: the scan's numbers hold for exactly that point.
   return scan_valid_ && scan_u_.size() == u.size() &&
-         std::memcmp(scan_u_.data(), u.data(), static_cast<std::size_t>(u.size()) * sizeof(double)) ==
-             0;
+         std::memcmp(scan_u_.data(), u.data(),
+                     static_cast<std::size_t>(u.size()) * sizeof(double)) == 0;
 }
 
 double ConstraintSet::scanned_row_violation() const noexcept { return scan_violation_; }

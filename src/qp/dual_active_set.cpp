@@ -88,6 +88,13 @@ void DualActiveSet::load_factor(const Square& inverse_factor, int n, long id) no
   J0_ = inverse_factor;
 }
 
+void DualActiveSet::set_factor(const Square& inverse_factor, int n, const Vector& f) noexcept {
+  factor_id_ = ++next_factor_id_;
+  n_ = n;
+  J0_ = inverse_factor;
+  f_ = f;
+}
+
 double DualActiveSet::reduced_product(const Vector& g, const Vector& h) const noexcept {
   double sum = 0.0;
   for (int j = q_; j < n_; ++j) {

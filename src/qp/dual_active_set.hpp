@@ -32,6 +32,9 @@ class DualActiveSet {
   /// factor is put back with the id it had.
   [[nodiscard]] long factor_id() const noexcept { return factor_id_; }
   void load_factor(const Square& inverse_factor, int n, long id) noexcept;
+  /// Takes a factor made elsewhere (J^T H J = I for the H of the problem to solve, any J, not
+  /// only L^{-T}) and f; it gets a new id.
+  void set_factor(const Square& inverse_factor, int n, const Vector& f) noexcept;
   /// Replaces f, keeping the factorisation.
   void set_linear(const Vector& f) noexcept { f_ = f; }
 

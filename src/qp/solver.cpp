@@ -33,6 +33,7 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
+#include "qp/cone_factor.hpp"
 #include "qp/constraint_set.hpp"
 #include "qp/dual_active_set.hpp"
 #include "qp/fixed_size.hpp"
@@ -61,6 +62,8 @@ constexpr double kConeTolerance = 1e-14;        // |phi| / max(1, d) at which mu
 constexpr double kConeStagnation = 1e-11;       // |phi| / max(1, d) accepted once Newton stalls
 constexpr double kExpansion = 100.0;            // growth of mu while no upper bracket is known
 constexpr double kGeometric = 16.0;             // bracket ratio above which bisection is geometric
+constexpr double kSlowProgress = 0.5;           // gap ratio per Newton step counted as slow
+constexpr double kAcceleration = 4.0;           // Newton step multiple once progress is slow
 constexpr double kMuCap = 1e10;                 // mu beyond kMuCap * natural scale: unreachable
 constexpr double kSymmetry = 1e-12;             // |H - H^T| relative to max |H|
 constexpr double kPivotRatio = 1e-14;           // Cholesky pivot relative to max H_ii
@@ -104,7 +107,11 @@ struct Solver::Workspace {
   [[nodiscard]] bool prepare_cones() noexcept;
   GiOutcome evaluate() noexcept;
   void bounds_first() noexcept;
-  bool factor_mu() noexcept;  // factors H + sum 2 mu C^T C into gi
+  bool factor_mu() noexcept;       // factors H + sum 2 mu C^T C into gi
+  bool update_mu(int k) noexcept;  // the same when only cone k binds, by ConeFactor
+  void prepare_ctc(int k) noexcept;
+  void prepare_offset(int k) noexcept;
+  void set_f_mu() noexcept;  // f + sum 2 mu C^T c
   GiOutcome solve_level(int level) noexcept;
   GiOutcome solve_qp(double shift, bool rows) noexcept;
   double cone_gap(int k) noexcept;     // ||C_k u + c_k|| - d_k; the residual into `residual`
@@ -132,9 +139,13 @@ struct Solver::Workspace {
   std::array<double, kMaxCones> norm{};    // ||C_k u + c_k||
   std::array<double, kMaxCones> mu{};
   std::array<double, kMaxCones> mu_scale{};
-  std::array<Matrix, kMaxCones> ctc;         // C_k^T C_k
-  std::array<Vector, kMaxCones> ctc_offset;  // C_k^T c_k
-  std::array<bool, kMaxCones> ctc_ready{};   // ctc, ctc_offset hold this solve's cone k
+  std::array<Matrix, kMaxCones> ctc;           // C_k^T C_k
+  std::array<Vector, kMaxCones> ctc_offset;    // C_k^T c_k
+  std::array<bool, kMaxCones> ctc_ready{};     // ctc holds this solve's cone k
+  std::array<bool, kMaxCones> offset_ready{};  // ctc_offset holds this solve's cone k
+  std::array<internal::ConeFactor, kMaxCones> cone_factor;
+  std::array<bool, kMaxCones> cone_factor_ready{};  // cone_factor holds this solve's cone k
+  internal::Square j_mu;                            // ConeFactor's result
   std::array<int, kMaxCones> soc{};
   int num_soc = 0;
   std::array<int, kMaxVariables> warm{};
@@ -235,6 +246,8 @@ bool Solver::Workspace::prepare_cones() noexcept {
     mu_scale[ks] = (1.0 + max_h) / (2.0 * c_norm2);
     soc[static_cast<std::size_t>(num_soc++)] = k;
     ctc_ready[ks] = false;
+    offset_ready[ks] = false;
+    cone_factor_ready[ks] = false;
   }
   return consistent;
 }
@@ -272,15 +285,20 @@ void Solver::Workspace::cone_gradient(int k) noexcept {
 }
 
 GiOutcome Solver::Workspace::evaluate() noexcept {
-  bool plain = true;
+  int binding = 0;
+  int last = -1;
   for (int l = 0; l < num_soc; ++l) {
-    plain = plain && mu[static_cast<std::size_t>(soc[static_cast<std::size_t>(l)])] <= 0.0;
+    const int k = soc[static_cast<std::size_t>(l)];
+    if (mu[static_cast<std::size_t>(k)] > 0.0) {
+      ++binding;
+      last = k;
+    }
   }
-  if (plain) {
+  if (binding == 0) {
     use_h_factor();
   } else {
     gi_holds_h = false;
-    if (!factor_mu()) {
+    if (!(binding == 1 && update_mu(last)) && !factor_mu()) {
       return GiOutcome::kInfeasible;
     }
   }
@@ -313,44 +331,90 @@ void Solver::Workspace::bounds_first() noexcept {
   warm = order;
 }
 
+// C^T C and C^T c do not change with mu: once per solve, when the cone first binds.
+void Solver::Workspace::prepare_ctc(int k) noexcept {
+  const auto ks = static_cast<std::size_t>(k);
+  if (ctc_ready[ks]) {
+    return;
+  }
+  const Cone& cone = problem->cones[ks];
+  const auto rows = cone.C.rows();
+  ctc[ks].resize(n, n);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      double sum = 0.0;
+      for (Eigen::Index j = 0; j < rows; ++j) {
+        sum += cone.C(j, a) * cone.C(j, b);
+      }
+      ctc[ks](a, b) = sum;
+    }
+  }
+  ctc_ready[ks] = true;
+}
+
+void Solver::Workspace::prepare_offset(int k) noexcept {
+  const auto ks = static_cast<std::size_t>(k);
+  if (offset_ready[ks]) {
+    return;
+  }
+  const Cone& cone = problem->cones[ks];
+  const auto rows = cone.C.rows();
+  ctc_offset[ks].resize(n);
+  for (int a = 0; a < n; ++a) {
+    double sum = 0.0;
+    for (Eigen::Index j = 0; j < rows; ++j) {
+      sum += cone.C(j, a) * cone.c[j];
+    }
+    ctc_offset[ks][a] = sum;
+  }
+  offset_ready[ks] = true;
+}
+
+void Solver::Workspace::set_f_mu() noexcept {
+  f_mu = problem->f;
+  for (int l = 0; l < num_soc; ++l) {
+    const int k = soc[static_cast<std::size_t>(l)];
+    const auto ks = static_cast<std::size_t>(k);
+    if (mu[ks] > 0.0) {
+      prepare_offset(k);
+      const double w = 2.0 * mu[ks];
+      for (int a = 0; a < n; ++a) {
+        f_mu[a] += w * ctc_offset[ks][a];
+      }
+    }
+  }
+}
+
+bool Solver::Workspace::update_mu(int k) noexcept {
+  const auto ks = static_cast<std::size_t>(k);
+  if (!cone_factor_ready[ks]) {
+    cone_factor[ks].prepare(h_factor, problem->cones[ks].C, n);
+    cone_factor_ready[ks] = true;
+  }
+  if (!cone_factor[ks].factor(mu[ks], j_mu)) {
+    return false;
+  }
+  set_f_mu();
+  gi.set_factor(j_mu, n, f_mu);
+  return true;
+}
+
 bool Solver::Workspace::factor_mu() noexcept {
   H_mu = H;
-  f_mu = problem->f;
   for (int l = 0; l < num_soc; ++l) {
     const auto k = static_cast<std::size_t>(soc[static_cast<std::size_t>(l)]);
     if (mu[k] <= 0.0) {
       continue;
     }
-    if (!ctc_ready[k]) {
-      // C^T C and C^T c do not change with mu: once per solve, when the cone first binds.
-      const Cone& cone = problem->cones[k];
-      const auto rows = cone.C.rows();
-      ctc[k].resize(n, n);
-      ctc_offset[k].resize(n);
-      for (int a = 0; a < n; ++a) {
-        for (int b = 0; b < n; ++b) {
-          double sum = 0.0;
-          for (Eigen::Index j = 0; j < rows; ++j) {
-            sum += cone.C(j, a) * cone.C(j, b);
-          }
-          ctc[k](a, b) = sum;
-        }
-        double sum = 0.0;
-        for (Eigen::Index j = 0; j < rows; ++j) {
-          sum += cone.C(j, a) * cone.c[j];
-        }
-        ctc_offset[k][a] = sum;
-      }
-      ctc_ready[k] = true;
-    }
+    prepare_ctc(static_cast<int>(k));
     const double w = 2.0 * mu[k];
     for (int a = 0; a < n; ++a) {
       for (int b = 0; b < n; ++b) {
         H_mu(a, b) += w * ctc[k](a, b);
       }
-      f_mu[a] += w * ctc_offset[k][a];
     }
   }
+  set_f_mu();
   return gi.factor(H_mu, f_mu, 0.0);
 }
 
@@ -365,6 +429,7 @@ GiOutcome Solver::Workspace::solve_level(int level) noexcept {
   const double cap = kMuCap * mu_scale[ks];
   double lo = 0.0;
   double hi = kInf;
+  double last_gap = 0.0;  // the previous gap while it was positive (mu still too small)
   bool zero_done = false;
   double& mu_k = mu[ks];
   mu_k = std::clamp(mu_k, 0.0, cap);
@@ -416,6 +481,14 @@ GiOutcome Solver::Workspace::solve_level(int level) noexcept {
       }
       next = std::numeric_limits<double>::quiet_NaN();  // stalled far from the root
     }
+    if (hi == kInf && gap > 0.0 && last_gap > 0.0 && gap > kSlowProgress * last_gap &&
+        next > mu_k) {
+      // Still below the root and Newton only creeps towards it (psi bends, or the active set
+      // changes at every step): overshoot, so that an upper bracket is found and the
+      // bracketed steps below take over.
+      next = mu_k + kAcceleration * (next - mu_k);
+    }
+    last_gap = gap > 0.0 ? gap : 0.0;
     if (!(next > lo && next < hi)) {
       if (hi == kInf) {
         // No usable slope (the active rows pin u along C): only the multipliers move with

@@ -1,0 +1,169 @@
+#include "qp/cone_factor.hpp"
+
+#include <cmath>
+
+#include "qp/fixed_size.hpp"
+
+namespace cbfstl::qp::internal {
+
+namespace {
+// A row of M whose part outside the span of the earlier rows is below this fraction of its
+// length adds nothing to M^T M that rounding would not: it is left out of Q.
+constexpr double kDependence = 1e-13;
+// Largest diagonal of L accepted: Y's entries are ~1/L_ii, so Y - I loses ~log10(L_ii)
+// digits to cancellation; 1e4 keeps J_mu^T H_mu J_mu = I to ~1e-12.
+constexpr double kMaxGrowth = 1e2;
+}  // namespace
+
+void ConeFactor::prepare(const Square& J0, const Eigen::Ref<const Eigen::MatrixXd>& C,
+                         int n) noexcept {
+  J0_ = &J0;
+  n_ = n;
+  with_size(n, [&](auto size) { prepare_n<size()>(C); });
+}
+
+bool ConeFactor::factor(double mu, Square& J) const noexcept {
+  return with_size(n_, [&](auto size) { return factor_n<size()>(mu, J); });
+}
+
+template <int N>
+void ConeFactor::prepare_n(const Eigen::Ref<const Eigen::MatrixXd>& C) noexcept {
+  constexpr int n = N;
+  const Square& J0 = *J0_;
+  rank_ = 0;
+  const auto rows = static_cast<int>(C.rows());
+  // R column by column: column j of M^T against the Q so far (modified Gram-Schmidt, two
+  // passes so that Q stays orthonormal to rounding).
+  std::array<std::array<double, kMaxConeSize>, kMaxConeSize> r{};  // r[i][j] = R(i, j)
+  for (int j = 0; j < rows; ++j) {
+    Column v{};
+    double length2 = 0.0;
+    for (int k = 0; k < n; ++k) {  // row j of C J0
+      double s = 0.0;
+      for (int i = 0; i < n; ++i) {
+        s += C(j, i) * J0(i, k);
+      }
+      v[static_cast<std::size_t>(k)] = s;
+      length2 += s * s;
+    }
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int i = 0; i < rank_; ++i) {
+        const Column& q = q_[static_cast<std::size_t>(i)];
+        double dot = 0.0;
+        for (int k = 0; k < n; ++k) {
+          dot += q[static_cast<std::size_t>(k)] * v[static_cast<std::size_t>(k)];
+        }
+        for (int k = 0; k < n; ++k) {
+          v[static_cast<std::size_t>(k)] -= dot * q[static_cast<std::size_t>(k)];
+        }
+        r[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] += dot;
+      }
+    }
+    double rest2 = 0.0;
+    for (int k = 0; k < n; ++k) {
+      rest2 += v[static_cast<std::size_t>(k)] * v[static_cast<std::size_t>(k)];
+    }
+    if (rest2 <= kDependence * kDependence * length2 || rest2 == 0.0) {
+      continue;  // (also a zero row of C)
+    }
+    const double rest = std::sqrt(rest2);
+    const auto col = static_cast<std::size_t>(rank_++);
+    r[col][static_cast<std::size_t>(j)] = rest;
+    for (int k = 0; k < n; ++k) {
+      q_[col][static_cast<std::size_t>(k)] = v[static_cast<std::size_t>(k)] / rest;
+    }
+  }
+  for (int a = 0; a < rank_; ++a) {
+    const auto as = static_cast<std::size_t>(a);
+    for (int b = 0; b < rank_; ++b) {
+      const auto bs = static_cast<std::size_t>(b);
+      double s = 0.0;
+      for (int j = 0; j < rows; ++j) {
+        s += r[as][static_cast<std::size_t>(j)] * r[bs][static_cast<std::size_t>(j)];
+      }
+      rrt_[as][bs] = s;
+    }
+    for (int i = 0; i < n; ++i) {
+      double s = 0.0;
+      for (int k = 0; k < n; ++k) {
+        s += J0(i, k) * q_[as][static_cast<std::size_t>(k)];
+      }
+      j0q_[as][static_cast<std::size_t>(i)] = s;
+    }
+  }
+}
+
+template <int N>
+bool ConeFactor::factor_n(double mu, Square& J) const noexcept {
+  constexpr int n = N;
+  const int r = rank_;
+  // I + 2 mu R R^T = L L^T.
+  std::array<std::array<double, kMaxConeSize>, kMaxConeSize> l{};
+  for (int j = 0; j < r; ++j) {
+    const auto js = static_cast<std::size_t>(j);
+    double diag = 1.0 + 2.0 * mu * rrt_[js][js];
+    for (int k = 0; k < j; ++k) {
+      diag -= l[js][static_cast<std::size_t>(k)] * l[js][static_cast<std::size_t>(k)];
+    }
+    // diag >= 1 in exact arithmetic (the matrix is I plus a PSD one).
+    if (!(diag > 0.0) || diag > kMaxGrowth * kMaxGrowth) {
+      return false;
+    }
+    const double ljj = std::sqrt(diag);
+    l[js][js] = ljj;
+    for (int i = j + 1; i < r; ++i) {
+      const auto is = static_cast<std::size_t>(i);
+      double s = 2.0 * mu * rrt_[is][js];
+      for (int k = 0; k < j; ++k) {
+        s -= l[is][static_cast<std::size_t>(k)] * l[js][static_cast<std::size_t>(k)];
+      }
+      l[is][js] = s / ljj;
+    }
+  }
+  // D = L^{-T} - I (upper triangular): column c of L^{-T} is row c of L^{-1}.
+  std::array<std::array<double, kMaxConeSize>, kMaxConeSize> d{};  // d[a][b] = D(a, b)
+  for (int c = 0; c < r; ++c) {
+    const auto cs = static_cast<std::size_t>(c);
+    std::array<double, kMaxConeSize> x{};  // column c of L^{-1}
+    for (int i = c; i < r; ++i) {
+      const auto is = static_cast<std::size_t>(i);
+      double s = i == c ? 1.0 : 0.0;
+      for (int k = c; k < i; ++k) {
+        s -= l[is][static_cast<std::size_t>(k)] * x[static_cast<std::size_t>(k)];
+      }
+      x[is] = s / l[is][is];
+      d[cs][is] = x[is] - (i == c ? 1.0 : 0.0);
+    }
+  }
+  // J = J0 + (J0 Q) D Q^T, column by column.
+  const Square& J0 = *J0_;
+  std::array<Column, kMaxConeSize> e{};  // (J0 Q) D
+  for (int b = 0; b < r; ++b) {
+    Column& eb = e[static_cast<std::size_t>(b)];
+    for (int a = 0; a <= b; ++a) {
+      const double dab = d[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
+      const Column& j0qa = j0q_[static_cast<std::size_t>(a)];
+      for (int i = 0; i < n; ++i) {
+        eb[static_cast<std::size_t>(i)] += j0qa[static_cast<std::size_t>(i)] * dab;
+      }
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < n; ++i) {
+      J(i, k) = J0(i, k);
+    }
+  }
+  for (int b = 0; b < r; ++b) {  // rank-one terms, each a fixed-length column update
+    const Column& eb = e[static_cast<std::size_t>(b)];
+    const Column& qb = q_[static_cast<std::size_t>(b)];
+    for (int k = 0; k < n; ++k) {
+      const double qbk = qb[static_cast<std::size_t>(k)];
+      for (int i = 0; i < n; ++i) {
+        J(i, k) += eb[static_cast<std::size_t>(i)] * qbk;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace cbfstl::qp::internal

@@ -15,8 +15,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 ConstraintSet::ConstraintSet(const Capacity& capacity)
-    : norm2_(Eigen::VectorXd::Zero(capacity.max_rows)),
-      inv_norm_(Eigen::VectorXd::Zero(capacity.max_rows)) {}
+    : inv_norm_(Eigen::VectorXd::Zero(capacity.max_rows)) {}
 
 bool ConstraintSet::prepare(const Problem& problem, double tolerance) noexcept {
   problem_ = &problem;
@@ -26,28 +25,13 @@ bool ConstraintSet::prepare(const Problem& problem, double tolerance) noexcept {
   shift_ = 0.0;
   rows_enabled_ = true;
   scan_valid_ = false;
-  // A NaN or infinity in a row makes its squared norm non-finite; in b, the sum below.
-  double check = 0.0;
-  double zero_rows = -kInf;
-  with_size(n_, [&](auto size) {
-    constexpr int n = size();
-    const double* a = problem.A.data();
-    const Eigen::Index stride = problem.A.cols();
-    for (int i = 0; i < m_; ++i, a += stride) {
-      double norm2 = 0.0;
-      for (int v = 0; v < n; ++v) {
-        norm2 += a[v] * a[v];
-      }
-      check += norm2 + problem.b[i];
-      norm2_[i] = norm2;
-      inv_norm_[i] = norm2 > 0.0 ? -1.0 : 0.0;
-      if (norm2 == 0.0) {
-        zero_rows = std::max(zero_rows, problem.b[i]);
-      }
-    }
-  });
-  finite_rows_ = std::isfinite(check);
-  zero_row_violation_ = zero_rows;
+  // Each row's norm, finiteness and zero-ness are found when the row is first needed (a scan
+  // of the rows, a warm start, an active row): most rows of an answer are never needed
+  // beyond the scan, which reads every row once anyway.
+  inv_norm_.head(m_).setConstant(-1.0);
+  finite_rows_ = true;
+  rows_checked_ = m_ == 0;
+  zero_row_violation_ = 0.0;
   bool consistent = true;
   num_equalities_ = 0;
   for (int k = 0; k < problem.num_cones(); ++k) {
@@ -168,6 +152,8 @@ int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& activ
     // the row violation of the answer once this scan finds nothing violated
     // (scanned_row_violation).
     double least = 0.0;
+    double zero_rows = 0.0;
+    double finite = 0.0;
     with_size(n_, [&](auto size) {
       constexpr int n = size();
       std::array<double, n> x{};
@@ -181,16 +167,24 @@ int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& activ
         }
         // A row that holds unscaled holds scaled: only a violated row needs its norm.
         const double gap = s - problem_->b[i];
-        if (gap < 0.0 && norm2_[i] != 0.0) {
+        finite += gap * 0.0;  // NaN once a row or its b is not finite
+        if (gap < 0.0) {
           const double inv = inv_norm(i);
+          if (inv == 0.0) {
+            zero_rows = std::max(zero_rows, problem_->b[i]);  // a zero row with b > 0
+            continue;
+          }
           const double unrelaxed = s * inv - problem_->b[i] * inv;
           least = std::min(least, unrelaxed);
           consider(i, unrelaxed + shift_);
         }
       }
     });
+    finite_rows_ = finite_rows_ && finite == 0.0;
+    zero_row_violation_ = zero_rows;
+    rows_checked_ = true;
     scan_u_ = u;
-    scan_violation_ = std::max(-least, zero_row_violation_);
+    scan_violation_ = std::max(-least, zero_rows);
     scan_valid_ = true;
   }
   for (int j = 0; j < n_; ++j) {
@@ -202,6 +196,31 @@ int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& activ
     consider(p, -std::abs(slack(p, u)));
   }
   return best;
+}
+
+void ConstraintSet::compute_norm(int i) const noexcept {
+  const double* a = problem_->A.data() + static_cast<Eigen::Index>(i) * problem_->A.cols();
+  double norm2 = 0.0;
+  for (int v = 0; v < n_; ++v) {
+    norm2 += a[v] * a[v];
+  }
+  if (!std::isfinite(norm2 + problem_->b[i])) {
+    finite_rows_ = false;  // the solve ends as invalid input; until then, a row never used
+    inv_norm_[i] = 0.0;
+    return;
+  }
+  inv_norm_[i] = norm2 > 0.0 ? 1.0 / std::sqrt(norm2) : 0.0;
+}
+
+void ConstraintSet::check_rows() noexcept {
+  double zero_rows = 0.0;
+  for (int i = 0; i < m_; ++i) {
+    if (inv_norm(i) == 0.0) {
+      zero_rows = std::max(zero_rows, problem_->b[i]);
+    }
+  }
+  zero_row_violation_ = zero_rows;
+  rows_checked_ = true;
 }
 
 const Eigen::VectorXd& ConstraintSet::inv_norms() noexcept {

@@ -21,12 +21,21 @@ class ConstraintSet {
   explicit ConstraintSet(const Capacity& capacity);
 
   /// Takes the rows and collects the cone equalities of `problem` (validated except for the
-  /// finiteness of A and b, checked here: false from finite_rows()). Returns false when a
-  /// cone equality reads 0 = c_j != 0 (the hard constraints are empty). A row's scale
-  /// 1/||a_i|| is computed when first needed: at an answer most rows hold with room to
-  /// spare and never need it.
+  /// finiteness of A and b). Returns false when a cone equality reads 0 = c_j != 0 (the hard
+  /// constraints are empty). A row's scale 1/||a_i|| is computed when first needed: at an
+  /// answer most rows hold with room to spare and never need it.
   bool prepare(const Problem& problem, double tolerance) noexcept;
+  /// Whether every row has been looked at since prepare(): by a most_violated() scan of the
+  /// enabled rows, or by check_rows(). Until then finite_rows() and zero_row_violation()
+  /// cover only the rows seen.
+  [[nodiscard]] bool rows_checked() const noexcept { return rows_checked_; }
+  /// Looks at every row.
+  void check_rows() noexcept;
+  /// False when some row of A, or its b, holds a NaN or an infinity. A row found so is never
+  /// violated, never active: the caller reports invalid input.
   [[nodiscard]] bool finite_rows() const noexcept { return finite_rows_; }
+  /// max(0, largest b_i of a zero row a_i = 0): the violation no u can reduce.
+  [[nodiscard]] double zero_row_violation() const noexcept { return zero_row_violation_; }
   /// 1/||a_i|| of every row (0 for a zero row), all computed.
   [[nodiscard]] const Eigen::VectorXd& inv_norms() noexcept;
   /// The same as far as computed so far (inv_norm(i) was called): -1 for the other rows.
@@ -47,11 +56,11 @@ class ConstraintSet {
   [[nodiscard]] double bound_value(int p) const noexcept {
     return p < m_ + n_ ? problem_->lower[p - m_] : problem_->upper[p - m_ - n_];
   }
-  [[nodiscard]] bool is_zero_row(int i) const noexcept { return norm2_[i] == 0.0; }
-  /// 1/||a_i||, 0 for a zero row.
+  [[nodiscard]] bool is_zero_row(int i) const noexcept { return inv_norm(i) == 0.0; }
+  /// 1/||a_i||, 0 for a zero row (and for a row that is not finite).
   [[nodiscard]] double inv_norm(int i) const noexcept {
     if (inv_norm_[i] < 0.0) {
-      inv_norm_[i] = 1.0 / std::sqrt(norm2_[i]);
+      compute_norm(i);
     }
     return inv_norm_[i];
   }
@@ -85,6 +94,7 @@ class ConstraintSet {
  private:
   [[nodiscard]] int eq(int p) const noexcept { return p - m_ - 2 * n_; }
   [[nodiscard]] double row_dot(int i, const Vector& u) const noexcept;  // a_i^T u, unscaled
+  void compute_norm(int i) const noexcept;
 
   const Problem* problem_ = nullptr;
   int n_ = 0;
@@ -92,14 +102,14 @@ class ConstraintSet {
   double tolerance_ = 0.0;
   double shift_ = 0.0;
   bool rows_enabled_ = true;
-  bool finite_rows_ = true;
-  double zero_row_violation_ = 0.0;  // largest b_i of a zero row, -infinity for none
-  bool scan_valid_ = false;          // scan_u_ and scan_violation_ are from this problem
+  // Filled as rows are first needed, so also by const readers (caches).
+  mutable bool finite_rows_ = true;
+  bool rows_checked_ = false;
+  double zero_row_violation_ = 0.0;
+  bool scan_valid_ = false;  // scan_u_ and scan_violation_ are from this problem
   Vector scan_u_;
   double scan_violation_ = 0.0;
-  Eigen::VectorXd norm2_;  // ||a_i||^2
-  // 1/||a_i|| (0 for a zero row), or -1 until first needed: a cache, filled by const readers.
-  mutable Eigen::VectorXd inv_norm_;
+  mutable Eigen::VectorXd inv_norm_;  // 1/||a_i|| (0 for a zero row), or -1 until needed
   int num_equalities_ = 0;
   std::array<std::array<double, kMaxVariables>, kMaxEqualities> eq_normal_{};
   std::array<double, kMaxEqualities> eq_rhs_{};

@@ -62,15 +62,54 @@ double cone_norm(const Cone& cone, const std::array<double, N>& u) noexcept {
   return std::sqrt(sum);
 }
 
+// The largest scaled violation at u: rows (known, or one pass), box and cones; >= 0.
+template <int N>
+double primal_residual_n(const Problem& problem, const std::array<double, N>& u,
+                         const Eigen::VectorXd& inv_norm, const double* row_violation) noexcept {
+  constexpr int n = N;
+  double primal = 0.0;
+  if (row_violation != nullptr) {
+    primal = std::max(primal, *row_violation);
+  } else {
+    const Eigen::Index stride = problem.A.cols();
+    const double* a = problem.A.data();
+    for (int i = 0; i < problem.num_rows(); ++i, a += stride) {
+      double dot = 0.0;
+      for (int v = 0; v < n; ++v) {
+        dot += a[v] * u[static_cast<std::size_t>(v)];
+      }
+      const double s = inv_norm[i];
+      const double gap = problem.b[i] - dot;
+      primal = std::max(primal, s > 0.0 ? gap * s : gap);
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    const auto js = static_cast<std::size_t>(j);
+    primal = std::max({primal, problem.lower[j] - u[js], u[js] - problem.upper[j]});
+  }
+  for (int k = 0; k < problem.num_cones(); ++k) {
+    const Cone& cone = problem.cones[static_cast<std::size_t>(k)];
+    primal = std::max(primal, cone_norm<n>(cone, u) - cone.d);
+  }
+  return primal;
+}
+
 template <int N>
 void compute_residuals_n(const Problem& problem, Result& result, const Eigen::VectorXd& inv_norm,
-                         const double* row_violation) noexcept {
+                         const double* row_violation, bool certificate) noexcept {
   constexpr int n = N;
   const int m = problem.num_rows();
   std::array<double, n> u{};
   for (int v = 0; v < n; ++v) {
     u[static_cast<std::size_t>(v)] = result.u[v];
   }
+  result.primal_residual = primal_residual_n<n>(problem, u, inv_norm, row_violation);
+  if (!certificate) {
+    result.dual_residual = std::numeric_limits<double>::quiet_NaN();
+    result.complementarity = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+
   // Stationarity H u + f - A^T lambda - z + sum C^T w, relative to its largest term.
   std::array<double, kMaxVariables> stationarity{};
   double scale = 0.0;
@@ -92,19 +131,16 @@ void compute_residuals_n(const Problem& problem, Result& result, const Eigen::Ve
   int pairs = 0;
   bool too_many_pairs = false;
 
-  double primal = 0.0;
   double largest = 1.0;  // largest multiplier (rows scaled by ||a_i||)
   const Eigen::Index stride = problem.A.cols();
   const double* lambdas = result.row_multipliers.data();
-  auto row_dot = [&](const double* a) {
+  // Row i with a multiplier: its stationarity terms and its complementarity pair.
+  auto multiplier_row = [&](int i) {
+    const double* a = problem.A.data() + static_cast<Eigen::Index>(i) * stride;
     double dot = 0.0;
     for (int v = 0; v < n; ++v) {
       dot += a[v] * u[static_cast<std::size_t>(v)];
     }
-    return dot;
-  };
-  // Row i with a multiplier: its stationarity terms and its complementarity pair.
-  auto multiplier_row = [&](int i, const double* a, double dot) {
     const double lambda = lambdas[i];
     const double b = problem.b[i];
     const double s = inv_norm[i];
@@ -125,31 +161,22 @@ void compute_residuals_n(const Problem& problem, Result& result, const Eigen::Ve
     }
   };
   if (row_violation != nullptr) {
-    // The rows' violation is known: only the rows the active set lists carry a multiplier.
-    primal = std::max(primal, *row_violation);
+    // Only the rows the active set lists carry a multiplier.
     for (int k = 0; k < result.num_active; ++k) {
       const ActiveConstraint& c = result.active[static_cast<std::size_t>(k)];
       if (c.kind == ConstraintKind::kRow && lambdas[c.index] != 0.0) {
-        const double* a = problem.A.data() + static_cast<Eigen::Index>(c.index) * stride;
-        multiplier_row(c.index, a, row_dot(a));
+        multiplier_row(c.index);
       }
     }
   } else {
-    // One pass over the rows: the violation of every row and the rows with a multiplier.
-    const double* a = problem.A.data();
-    for (int i = 0; i < m; ++i, a += stride) {
-      const double dot = row_dot(a);
-      const double s = inv_norm[i];
-      const double gap = problem.b[i] - dot;
-      primal = std::max(primal, s > 0.0 ? gap * s : gap);
+    for (int i = 0; i < m; ++i) {
       if (lambdas[i] != 0.0) {
-        multiplier_row(i, a, dot);
+        multiplier_row(i);
       }
     }
   }
   for (int j = 0; j < n; ++j) {
     const auto js = static_cast<std::size_t>(j);
-    primal = std::max({primal, problem.lower[j] - u[js], u[js] - problem.upper[j]});
     const double z = result.bound_multipliers[j];
     stationarity[js] -= z;
     scale = std::max(scale, std::abs(z));
@@ -159,12 +186,11 @@ void compute_residuals_n(const Problem& problem, Result& result, const Eigen::Ve
   for (int k = 0; k < problem.num_cones(); ++k) {
     const auto ks = static_cast<std::size_t>(k);
     const Cone& cone = problem.cones[ks];
-    cone_norms[ks] = cone_norm<n>(cone, u);
-    primal = std::max(primal, cone_norms[ks] - cone.d);
     const auto& w = result.cone_duals[ks];
     if (w.size() != cone.C.rows() || result.cone_multipliers[ks] == 0.0) {
       continue;
     }
+    cone_norms[ks] = cone_norm<n>(cone, u);
     largest = std::max(largest, result.cone_multipliers[ks]);
     for (int v = 0; v < n; ++v) {
       double term = 0.0;
@@ -175,7 +201,6 @@ void compute_residuals_n(const Problem& problem, Result& result, const Eigen::Ve
       scale = std::max(scale, std::abs(term));
     }
   }
-  result.primal_residual = primal;
   double dual = 0.0;
   for (int v = 0; v < n; ++v) {
     dual = std::max(dual, std::abs(stationarity[static_cast<std::size_t>(v)]));
@@ -212,9 +237,9 @@ void compute_residuals_n(const Problem& problem, Result& result, const Eigen::Ve
 }  // namespace
 
 void compute_residuals(const Problem& problem, Result& result, const Eigen::VectorXd& inv_norm,
-                       const double* row_violation) noexcept {
+                       const double* row_violation, bool certificate) noexcept {
   with_size(problem.num_variables(), [&](auto size) {
-    compute_residuals_n<size()>(problem, result, inv_norm, row_violation);
+    compute_residuals_n<size()>(problem, result, inv_norm, row_violation, certificate);
   });
 }
 

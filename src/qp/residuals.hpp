@@ -18,7 +18,8 @@ namespace cbfstl::qp::internal {
 /// known (ConstraintSet::scanned_row_violation); the rows are then visited only where
 /// result.active lists them, so it must list every row with a multiplier, and `inv_norm` is
 /// read only there.
+/// `certificate` false: primal_residual only; dual_residual and complementarity become NaN.
 void compute_residuals(const Problem& problem, Result& result, const Eigen::VectorXd& inv_norm,
-                       const double* row_violation = nullptr) noexcept;
+                       const double* row_violation = nullptr, bool certificate = true) noexcept;
 
 }  // namespace cbfstl::qp::internal

@@ -522,7 +522,7 @@ GiOutcome Solver::Workspace::solve_qp(double shift, bool rows) noexcept {
 
 void Solver::Workspace::fill_point(Result& result, Status status, const Vector& u) noexcept {
   set_point(result, status, u);
-  internal::compute_residuals(*problem, result, set.inv_norms());
+  internal::compute_residuals(*problem, result, set.inv_norms(), nullptr, settings.certificate);
 }
 
 void Solver::Workspace::set_point(Result& result, Status status, const Vector& u) noexcept {
@@ -598,9 +598,10 @@ void Solver::Workspace::fill(Result& result, Status status, double relaxation) n
   // computed above.
   if (set.scanned_at(result.u)) {
     const double row_violation = set.scanned_row_violation();
-    internal::compute_residuals(*problem, result, set.known_inv_norms(), &row_violation);
+    internal::compute_residuals(*problem, result, set.known_inv_norms(), &row_violation,
+                                settings.certificate);
   } else {
-    internal::compute_residuals(*problem, result, set.inv_norms());
+    internal::compute_residuals(*problem, result, set.inv_norms(), nullptr, settings.certificate);
   }
 }
 
@@ -659,20 +660,25 @@ Status Solver::solve(const Problem& problem, Result& result) noexcept {
   ws.mu = ws.warm_mu;
   const double tol = ws.settings.feasibility_tolerance;
   const bool equalities_consistent = ws.set.prepare(problem, tol);
-  if (!ws.set.finite_rows()) {
-    fill_invalid(problem, result);
-    return result.status;
-  }
   const bool hard_consistent = equalities_consistent && ws.prepare_cones();
-  bool zero_rows_hold = true;
-  for (int i = 0; i < m; ++i) {
-    zero_rows_hold = zero_rows_hold && (!ws.set.is_zero_row(i) || problem.b[i] <= tol);
-  }
 
   Status status = Status::kInfeasible;
   GiOutcome outcome = GiOutcome::kInfeasible;
   if (hard_consistent) {
     outcome = ws.solve_qp(0.0, true);
+  }
+  // The method's scan of the rows checks each for NaN and infinity and finds the zero rows;
+  // without a scan of them all (no optimum), one pass here. A row found not finite was never
+  // used, and the answer is invalid input.
+  if (!ws.set.rows_checked()) {
+    ws.set.check_rows();
+  }
+  if (!ws.set.finite_rows()) {
+    fill_invalid(problem, result);
+    return result.status;
+  }
+  const bool zero_rows_hold = ws.set.zero_row_violation() <= tol;
+  if (hard_consistent) {
     if (outcome == GiOutcome::kOptimal) {
       status = zero_rows_hold ? Status::kSolved : Status::kInfeasible;
       ws.fill(result, status, 0.0);

@@ -78,7 +78,7 @@ controller:
   obstacles: {robot_radius: 0.4, safety_margin: 0.05}
   people: {max_people: 12, include_user: false, user_radius: 0.3}
   fov: {width: 60 deg, bearing: 3.0, distance_band: false, min_distance: 0.5, max_distance: 4}
-  solver: {max_iterations: 50, feasibility_tolerance: 1e-9, warm_start: false}
+  solver: {max_iterations: 50, feasibility_tolerance: 1e-9, warm_start: false, certificate: true}
 )");
   const control::ControllerSettings& c = s.controller;
   EXPECT_EQ(c.input_weight, 2.5);
@@ -102,6 +102,7 @@ controller:
   EXPECT_EQ(c.solver.max_iterations, 50);
   EXPECT_EQ(c.solver.feasibility_tolerance, 1e-9);
   EXPECT_FALSE(c.solver.warm_start);
+  EXPECT_TRUE(c.solver.certificate);  // the controller's default is false
   // The barrier's speed cap follows the controller's unless set.
   EXPECT_EQ(s.barrier.max_speed, 0.8);
 }

@@ -3,10 +3,12 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/qp/solver.hpp"
 #include "support/qp_kkt.hpp"
+#include "support/qp_random.hpp"
 
 namespace cbfstl::qp {
 namespace {
@@ -330,6 +332,41 @@ TEST_F(QpSolverInvalid, NanRhs) {
   problem.add_row(Eigen::RowVector2d(1.0, 0.0), std::numeric_limits<double>::quiet_NaN());
   expect_invalid();
 }
+// The rows are checked for NaN and infinity as the method first reads them, so each of the
+// ways a row can be reached is tried: a row that holds with room to spare (read only by the
+// scan), a violated one, the warm start's active row, and rows never scanned because the box
+// and the cones are empty or the rows conflict.
+TEST_F(QpSolverInvalid, NanInARowThatHolds) {
+  problem.add_row(Eigen::RowVector2d(1.0, 0.0), -5.0);
+  problem.add_row(Eigen::RowVector2d(std::numeric_limits<double>::quiet_NaN(), 0.0), -5.0);
+  expect_invalid();
+}
+TEST_F(QpSolverInvalid, InfiniteRhsOfAViolatedRow) {
+  problem.add_row(Eigen::RowVector2d(1.0, 0.0), kInf);
+  expect_invalid();
+}
+TEST_F(QpSolverInvalid, MinusInfiniteRhs) {
+  problem.add_row(Eigen::RowVector2d(1.0, 0.0), -kInf);  // "holds" everywhere: still invalid
+  expect_invalid();
+}
+TEST_F(QpSolverInvalid, NanInTheWarmStartsActiveRow) {
+  problem.add_row(Eigen::RowVector2d(1.0, 0.0), 1.0);  // active at the answer
+  ASSERT_EQ(solver.solve(problem, result), Status::kSolved);
+  problem.A(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  expect_invalid();
+}
+TEST_F(QpSolverInvalid, NanInARowBesideAnEmptyCone) {
+  // ||0 u + (2, 0)|| <= 1 holds for no u: the method never runs, nor scans the rows.
+  set_cone(problem, 0, Eigen::Matrix2d::Zero(), Eigen::Vector2d(2.0, 0.0), 1.0);
+  problem.add_row(Eigen::RowVector2d(1.0, std::numeric_limits<double>::quiet_NaN()), 0.0);
+  expect_invalid();
+}
+TEST_F(QpSolverInvalid, InfInARowBesideConflictingRows) {
+  problem.add_row(Eigen::RowVector2d(1.0, 0.0), 1.0);
+  problem.add_row(Eigen::RowVector2d(-1.0, 0.0), 1.0);  // u0 >= 1 and u0 <= -1
+  problem.add_row(Eigen::RowVector2d(0.0, -kInf), 0.0);
+  expect_invalid();
+}
 TEST_F(QpSolverInvalid, AsymmetricH) {
   problem.H(0, 1) = 0.5;
   expect_invalid();
@@ -365,6 +402,34 @@ TEST_F(QpSolverInvalid, ProblemLargerThanSolver) {
   Problem many_rows(capacity(2, 8));
   many_rows.set_num_rows(6);
   EXPECT_EQ(solver.solve(many_rows, result), Status::kInvalidInput);
+}
+
+TEST(QpSolver, WithoutCertificateTheSameAnswer) {
+  // certificate = false skips the dual residual and the complementarity, nothing else: the
+  // same point, status and primal residual, bit for bit, on random problems of every kind.
+  std::mt19937 rng(3);
+  testing::RandomProblemOptions options;
+  SolverSettings lean;
+  lean.certificate = false;
+  Solver full(testing::random_capacity(options));
+  Solver without(testing::random_capacity(options), lean);
+  Result full_result(testing::random_capacity(options));
+  Result lean_result(testing::random_capacity(options));
+  int solved = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Problem problem = testing::random_problem(rng, options);
+    const Status status = full.solve(problem, full_result);
+    ASSERT_EQ(without.solve(problem, lean_result), status) << "problem " << i;
+    ASSERT_EQ(lean_result.u, full_result.u) << "problem " << i;
+    EXPECT_EQ(lean_result.primal_residual, full_result.primal_residual) << "problem " << i;
+    if (status == Status::kSolved || status == Status::kInfeasible) {
+      EXPECT_TRUE(std::isnan(lean_result.dual_residual)) << "problem " << i;
+      EXPECT_TRUE(std::isnan(lean_result.complementarity)) << "problem " << i;
+      EXPECT_FALSE(std::isnan(full_result.dual_residual)) << "problem " << i;
+    }
+    solved += status == Status::kSolved ? 1 : 0;
+  }
+  EXPECT_GT(solved, 1000);
 }
 
 TEST(QpSolver, WarmStartSameAnswerFewerIterations) {

@@ -48,7 +48,8 @@ struct ControllerSettings {
   cbf::ObstacleTermSettings obstacles;
   cbf::PeopleTermSettings people;
   cbf::FieldOfViewSettings fov;
-  qp::SolverSettings solver;
+  /// The step reads the QP's answer, never its dual certificate: off by default.
+  qp::SolverSettings solver{.certificate = false};
 
   /// Throws cbfstl::Error naming the field and the value, e.g.
   /// `controller.max_speed = -1: must be > 0`.

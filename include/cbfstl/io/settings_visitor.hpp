@@ -81,6 +81,7 @@ void visit(V& v, S& s) {
   v.field("max_iterations", s.max_iterations);
   v.field("feasibility_tolerance", s.feasibility_tolerance);
   v.field("warm_start", s.warm_start);
+  v.field("certificate", s.certificate);
 }
 
 template <class V, SettingsOf<control::ControllerSettings> S>

@@ -54,6 +54,7 @@ struct Result {
   /// relaxed rows a_i u >= b_i - t ||a_i|| (t = least scaled violation); 0 otherwise.
   double relaxation = 0.0;
   /// ||H u + f - A^T lambda - z + sum C^T w||_inf / (1 + largest |term| of that sum).
+  /// NaN when SolverSettings::certificate is false, as is complementarity.
   double dual_residual = 0.0;
   /// Complementarity as the NCP function: max over constraints with a multiplier of
   /// min(|multiplier| / max(1, largest |multiplier|), |slack| / (1 + |rhs|)), rows scaled

@@ -27,6 +27,11 @@ struct SolverSettings {
   /// and the set of bounds are unchanged; docs/design/qp-solver.md. false: always add them
   /// one by one. Both give the optimum; they differ in rounding.
   bool reuse_box_prefix = true;
+  /// Compute the dual half of the answer's certificate, Result::dual_residual and
+  /// complementarity (stationarity from the multipliers). false: they are NaN, and only
+  /// primal_residual is filled, which the method's last scan of the rows yields almost free;
+  /// the answer itself is the same. For loops that never read them (control::Controller).
+  bool certificate = true;
 
   /// Throws cbfstl::Error naming the field and the value.
   void validate() const;

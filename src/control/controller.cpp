@@ -18,18 +18,12 @@ bool finite2(const Eigen::Vector2d& v) noexcept {
   return std::isfinite(v.x()) && std::isfinite(v.y());
 }
 
-bool finite_sample(const cbf::BarrierSample& s) noexcept {
-  // x * 0 is 0 for finite x and NaN for NaN and infinities: one test for all five values.
-  const double zero =
-      s.h * 0.0 + s.dh_dt * 0.0 + s.dh_dx(0) * 0.0 + s.dh_dx(1) * 0.0 + s.dh_dx(2) * 0.0;
-  return zero == 0.0;
-}
-
 /// Turns barrier samples into QP rows: dh/dx (f + g u) + dh/dt >= -k h, i.e.
 /// (dh/dx g) u >= -k h - dh/dx f - dh/dt, plus the term's slack column and, for hard rows,
 /// the sampled-data margin (ControllerSettings::sampling_period). The number of inputs is a
 /// compile-time constant: for rows of 4-5 entries the loop set-up otherwise costs more than
-/// the arithmetic.
+/// the arithmetic. A NaN or infinity in a sample goes into its row as it is: the solver
+/// checks every row and answers invalid input, which the step reports.
 struct RowWriter {
   const model::InputMatrix& g;
   const model::State& drift;
@@ -39,11 +33,10 @@ struct RowWriter {
   int stl_slack_column;
   int fov_slack_column;
 
-  /// Writes one row per sample into a (row-major, `stride` apart) and b; stops at the first
-  /// non-finite sample and returns the rows written.
+  /// Writes one row per sample into a (row-major, `stride` apart) and b.
   template <int M>
-  int write(std::span<const cbf::BarrierSample> samples, double* a, Eigen::Index stride, double* b,
-            double& min_barrier) const noexcept {
+  void write(std::span<const cbf::BarrierSample> samples, double* a, Eigen::Index stride, double* b,
+             double& min_barrier) const noexcept {
     std::array<std::array<double, model::kStateSize>, M> gt{};  // g^T, in registers
     for (int i = 0; i < M; ++i) {
       for (int j = 0; j < model::kStateSize; ++j) {
@@ -55,7 +48,6 @@ struct RowWriter {
     const double f2 = drift(2);
     int k = 0;
     for (const cbf::BarrierSample& s : samples) {
-      if (!finite_sample(s)) break;
       min_barrier = std::min(min_barrier, s.h);
       const double d0 = s.dh_dx(0);
       const double d1 = s.dh_dx(1);
@@ -76,7 +68,6 @@ struct RowWriter {
       a += stride;
       ++k;
     }
-    return k;
   }
 };
 
@@ -105,7 +96,6 @@ Controller::Controller(const model::RobotModel& model, cbf::StaticObstacles obst
       solver_(problem_.capacity(), settings.solver) {
   samples_.resize(
       static_cast<std::size_t>(max_term_rows(obstacle_term_, people_term_, fov_term_, stl_term_)));
-  row_origin_.resize(static_cast<std::size_t>(problem_.capacity().max_rows));
   people_buffer_.resize(static_cast<std::size_t>(settings.people.max_people));
   people_order_.resize(static_cast<std::size_t>(settings.people.max_people));
   g_.resize(model::kStateSize, num_inputs_);
@@ -183,14 +173,11 @@ double Controller::max_yaw_rate() const noexcept {
   return omega;
 }
 
-bool Controller::add_term_rows(const cbf::BarrierTerm& term, TermKind kind,
+void Controller::add_term_rows(const cbf::BarrierTerm& term, TermKind kind,
                                const cbf::TermInput& input, double gain, int slack_column,
                                StepResult& result) noexcept {
   // Hard rows (no slack) get the sampled-data margin; see ControllerSettings::sampling_period.
-  const double arc_dip_rate =
-      slack_column < 0 && settings_.sampling_period > 0.0
-          ? 0.5 * max_yaw_rate() * settings_.max_speed * settings_.sampling_period
-          : 0.0;
+  const double arc_dip_rate = slack_column < 0 ? arc_dip_rate_ : 0.0;
   const int written = term.write(input, std::span<cbf::BarrierSample>(samples_));
   TermReport& report = result.terms[static_cast<int>(kind)];
   report.rows = written;
@@ -202,25 +189,21 @@ bool Controller::add_term_rows(const cbf::BarrierTerm& term, TermKind kind,
   const Eigen::Index stride = problem_.A.cols();
   double* a = problem_.A.data() + static_cast<Eigen::Index>(first) * stride;
   double* b = problem_.b.data() + first;
-  int done = 0;
   switch (num_inputs_) {
     case 3:
-      done = writer.write<3>(samples, a, stride, b, report.min_barrier);
+      writer.write<3>(samples, a, stride, b, report.min_barrier);
       break;
     case 2:
-      done = writer.write<2>(samples, a, stride, b, report.min_barrier);
+      writer.write<2>(samples, a, stride, b, report.min_barrier);
       break;
     default:
-      done = writer.write<1>(samples, a, stride, b, report.min_barrier);
+      writer.write<1>(samples, a, stride, b, report.min_barrier);
       break;
   }
-  for (int k = 0; k < done; ++k) {
-    row_origin_[static_cast<std::size_t>(first + k)] = {kind, k};
-  }
-  problem_.set_num_rows(first + done);
-  if (done < written) return false;
+  problem_.set_num_rows(first + written);
+  row_term_[static_cast<std::size_t>(num_row_terms_)] = kind;
+  row_start_[static_cast<std::size_t>(++num_row_terms_)] = first + written;
   if (slack_column >= 0 && written > 0) problem_.upper(slack_column) = kInfinity;
-  return true;
 }
 
 void Controller::fail(StepStatus status, StepResult& result) noexcept {
@@ -261,16 +244,20 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
   const cbf::TermInput input{x, obs.time, nearest_people(obs, dropped), user};
   result.people_dropped = dropped;
 
-  const bool rows_ok =
-      (!separate_safety_rows_ || add_term_rows(obstacle_term_, TermKind::kObstacles, input,
-                                               settings_.obstacle_gain, -1, result)) &&
-      (!separate_safety_rows_ ||
-       add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain, -1, result)) &&
-      (!settings_.enable_fov || add_term_rows(fov_term_, TermKind::kFieldOfView, input,
-                                              settings_.fov_gain, fov_slack_column_, result)) &&
-      add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_,
-                    result);
-  if (!rows_ok) return fail(StepStatus::kInvalidInput, result);
+  num_row_terms_ = 0;
+  row_start_[0] = 0;
+  arc_dip_rate_ = settings_.sampling_period > 0.0
+                      ? 0.5 * max_yaw_rate() * settings_.max_speed * settings_.sampling_period
+                      : 0.0;
+  if (separate_safety_rows_) {
+    add_term_rows(obstacle_term_, TermKind::kObstacles, input, settings_.obstacle_gain, -1, result);
+    add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain, -1, result);
+  }
+  if (settings_.enable_fov) {
+    add_term_rows(fov_term_, TermKind::kFieldOfView, input, settings_.fov_gain, fov_slack_column_,
+                  result);
+  }
+  add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_, result);
 
   const qp::Status qp_status = solver_.solve(problem_, qp_result_);
   result.qp_status = qp_status;
@@ -308,8 +295,10 @@ void Controller::fill_result(const model::State& x, StepResult& result) noexcept
     ActiveRow row;
     switch (c.kind) {
       case qp::ConstraintKind::kRow: {
-        const RowOrigin& origin = row_origin_[static_cast<std::size_t>(c.index)];
-        row = {ActiveRow::Kind::kTermRow, origin.term, origin.index};
+        int j = 0;
+        while (c.index >= row_start_[static_cast<std::size_t>(j + 1)]) ++j;
+        const auto js = static_cast<std::size_t>(j);
+        row = {ActiveRow::Kind::kTermRow, row_term_[js], c.index - row_start_[js]};
         break;
       }
       case qp::ConstraintKind::kLower:

@@ -209,16 +209,77 @@ TEST(Controller, NaNInTheObservationGivesInvalidInputAndZeroCommand) {
 }
 
 TEST(Controller, NaNFromTheBarrierProviderGivesInvalidInput) {
+  // Whichever value is not finite (it lands in the row's b or in its normal), the step
+  // answers invalid input with a zero command, also after a good step (warm start).
   const model::Omni3 robot;
-  Controller controller(robot, {}, settings_without_fov());
+  for (int field = 0; field < 4; ++field) {
+    Controller controller(robot, {}, settings_without_fov());
+    cbf::BarrierSample sample;
+    sample.h = 1.0;
+    sample.dh_dx << 1.0, 0.0, 0.0;
+    FixedBarrier good(sample);
+    controller.set_stl_barrier(&good);
+    StepResult result;
+    controller.step(Observation{}, result);
+    ASSERT_EQ(result.status, StepStatus::kSolved);
+    switch (field) {
+      case 0:
+        sample.h = kNaN;
+        break;
+      case 1:
+        sample.dh_dx(0) = kNaN;
+        break;
+      case 2:
+        sample.dh_dx(2) = std::numeric_limits<double>::infinity();
+        break;
+      default:
+        sample.dh_dt = -std::numeric_limits<double>::infinity();
+        break;
+    }
+    FixedBarrier bad(sample);
+    controller.set_stl_barrier(&bad);
+    controller.step(Observation{}, result);
+    EXPECT_EQ(result.status, StepStatus::kInvalidInput) << "field " << field;
+    EXPECT_EQ(result.input.norm(), 0.0) << "field " << field;
+  }
+}
+
+TEST(Controller, ActiveRowNamesItsTermAndTheRowWithinIt) {
+  // The STL row pulls the robot along +x, a person just ahead stops it: the person's row is
+  // active and is named as people row 1 (the second person; the first is far away). Two far
+  // obstacles come first in the QP, so the QP's row index is 3.
+  const model::SingleIntegrator robot;
+  ControllerSettings s = settings_without_fov();
+  s.people.include_user = false;
+  cbf::StaticObstacles world;
+  world.discs.push_back({Eigen::Vector2d(-9.0, 0.0), 0.5});
+  world.discs.push_back({Eigen::Vector2d(0.0, -9.0), 0.5});
+  Controller controller(robot, world, s);
   cbf::BarrierSample sample;
-  sample.h = kNaN;
+  sample.h = -1.0;
+  sample.dh_dx = Eigen::RowVector3d(1.0, 0.0, 0.0);
   FixedBarrier barrier(sample);
   controller.set_stl_barrier(&barrier);
+  const double clearance = 0.25 + s.people.robot_radius + s.people.safety_margin;
+  const std::vector<cbf::Person> people{
+      {Eigen::Vector2d(0.0, 9.0), Eigen::Vector2d::Zero()},
+      {Eigen::Vector2d(clearance + 0.05, 0.0), Eigen::Vector2d::Zero()}};
+  Observation obs;
+  obs.people = people;
   StepResult result;
-  controller.step(Observation{}, result);
-  EXPECT_EQ(result.status, StepStatus::kInvalidInput);
-  EXPECT_EQ(result.input.norm(), 0.0);
+  controller.step(obs, result);
+  ASSERT_EQ(result.status, StepStatus::kRelaxed);
+  int people_rows = 0;
+  for (int k = 0; k < result.num_active; ++k) {
+    const ActiveRow& row = result.active[static_cast<std::size_t>(k)];
+    if (row.kind == ActiveRow::Kind::kTermRow && row.term == TermKind::kPeople) {
+      EXPECT_EQ(row.index, 1);
+      ++people_rows;
+    } else if (row.kind == ActiveRow::Kind::kTermRow) {
+      EXPECT_NE(row.term, TermKind::kObstacles);
+    }
+  }
+  EXPECT_EQ(people_rows, 1);
 }
 
 TEST(Controller, ConflictingHardRowsGiveTheLeastViolationCommand) {

@@ -7,6 +7,7 @@
 ///   fallback: if the hard rows alone conflict, the least-violation command (kInfeasible).
 /// step() never throws and never allocates; all storage is sized at construction.
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -50,17 +51,12 @@ class Controller {
   void reset() noexcept { solver_.reset(); }
 
  private:
-  struct RowOrigin {
-    TermKind term;
-    int index;
-  };
-
   bool validate_observation(const Observation& observation) const noexcept;
   std::span<const cbf::Person> nearest_people(const Observation& observation,
                                               int& dropped) noexcept;
   void build_cost(const Observation& observation) noexcept;
   double max_yaw_rate() const noexcept;
-  bool add_term_rows(const cbf::BarrierTerm& term, TermKind kind, const cbf::TermInput& input,
+  void add_term_rows(const cbf::BarrierTerm& term, TermKind kind, const cbf::TermInput& input,
                      double gain, int slack_column, StepResult& result) noexcept;
   void fill_result(const model::State& x, StepResult& result) noexcept;
   void fail(StepStatus status, StepResult& result) noexcept;
@@ -81,7 +77,12 @@ class Controller {
   model::InputMatrix g_;
   model::State drift_;
   std::vector<cbf::BarrierSample> samples_;
-  std::vector<RowOrigin> row_origin_;
+  // This step's terms in the order their rows were written: rows [row_start_[j],
+  // row_start_[j + 1]) are term row_term_[j]'s.
+  std::array<TermKind, kNumTermKinds> row_term_{};
+  std::array<int, kNumTermKinds + 1> row_start_{};
+  int num_row_terms_ = 0;
+  double arc_dip_rate_ = 0.0;  // the hard rows' sampled-data margin per unit gradient
   std::vector<cbf::Person> people_buffer_;
   std::vector<std::pair<double, int>> people_order_;
   qp::Problem problem_;

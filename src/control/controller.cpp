@@ -99,6 +99,8 @@ Controller::Controller(const model::RobotModel& model, cbf::StaticObstacles obst
   people_buffer_.resize(static_cast<std::size_t>(settings.people.max_people));
   people_order_.resize(static_cast<std::size_t>(settings.people.max_people));
   g_.resize(model::kStateSize, num_inputs_);
+  input_lower_ = model.input_lower();
+  input_upper_ = model.input_upper();
 }
 
 void Controller::set_stl_barrier(cbf::BarrierProvider* provider) noexcept {
@@ -230,7 +232,9 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
 
   problem_.clear_constraints();
   build_cost(obs);
-  cbf::write_input_box(model_, problem_.lower, problem_.upper);
+  // The model's wheel box, read at construction (models are immutable).
+  problem_.lower.head(num_inputs_) = input_lower_;
+  problem_.upper.head(num_inputs_) = input_upper_;
   // A slack column is pinned to 0 until its term writes a row.
   for (int column : {stl_slack_column_, fov_slack_column_}) {
     problem_.lower(column) = 0.0;

@@ -21,12 +21,19 @@ bool givens(double a, double b, double& c, double& s) noexcept {
   if (b == 0.0) {
     return false;
   }
-  // std::hypot, not sqrt(a^2 + b^2): no under/overflow for tiny or huge entries, and the
-  // plain formula's extra rounding pushed one least-violation problem of the reference
-  // test past 1e-9 in dual residual.
-  const double h = std::hypot(a, b);
-  c = a / h;
-  s = b / h;
+  // Through the ratio of the smaller to the larger entry, not sqrt(a^2 + b^2): no under- or
+  // overflow for tiny or huge entries, and rounding within an ulp or two of std::hypot's
+  // (the plain formula's extra rounding pushed one least-violation problem of the reference
+  // test past 1e-9 in dual residual), at a fraction of a libm call.
+  if (std::abs(a) >= std::abs(b)) {
+    const double t = b / a;
+    c = std::copysign(1.0 / std::sqrt(1.0 + t * t), a);
+    s = c * t;
+  } else {
+    const double t = a / b;
+    s = std::copysign(1.0 / std::sqrt(1.0 + t * t), b);
+    c = s * t;
+  }
   return true;
 }
 

@@ -74,6 +74,8 @@ class Controller {
   int fov_slack_column_;
 
   // Per-step storage, sized at construction.
+  model::Input input_lower_;  // the model's box, constant
+  model::Input input_upper_;
   model::InputMatrix g_;
   model::State drift_;
   std::vector<cbf::BarrierSample> samples_;

@@ -118,10 +118,14 @@ std::vector<Problem> make_sequence(int rows) {
   return sequence;
 }
 
+// Arguments: rows, and certificate (1: the default SolverSettings; 0: without the dual
+// residual and complementarity, as control::Controller runs it).
 void BM_QpSolve(benchmark::State& state) {
   const int rows = static_cast<int>(state.range(0));
   const std::vector<Problem> sequence = make_sequence(rows);
-  Solver solver(sequence.front().capacity());
+  cbfstl::qp::SolverSettings settings;
+  settings.certificate = state.range(1) != 0;
+  Solver solver(sequence.front().capacity(), settings);
   Result result(sequence.front().capacity());
   std::vector<double> times;
   times.reserve(1 << 20);
@@ -162,11 +166,12 @@ void BM_QpSolve(benchmark::State& state) {
 
 BENCHMARK(BM_QpSolve)
     ->Apply(cbfstl::bench::fixed_iterations_from_env)
-    ->ArgName("rows")
-    ->Arg(16)
-    ->Arg(64)
-    ->Arg(256)
-    ->Arg(1024);
+    ->ArgNames({"rows", "certificate"})
+    ->Args({16, 1})
+    ->Args({16, 0})
+    ->Args({64, 1})
+    ->Args({256, 1})
+    ->Args({1024, 1});
 
 }  // namespace
 

@@ -86,19 +86,20 @@ bool DualActiveSet::factor_n(const Matrix& H, double min_pivot_ratio) noexcept {
     }
   }
   J0_ = J_;
+  j0_ = &J0_;
   return true;
 }
 
 void DualActiveSet::load_factor(const Square& inverse_factor, int n, long id) noexcept {
   factor_id_ = id;
   n_ = n;
-  J0_ = inverse_factor;
+  j0_ = &inverse_factor;
 }
 
 void DualActiveSet::set_factor(const Square& inverse_factor, int n, const Vector& f) noexcept {
   factor_id_ = ++next_factor_id_;
   n_ = n;
-  J0_ = inverse_factor;
+  j0_ = &inverse_factor;
   f_ = f;
 }
 
@@ -269,7 +270,9 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
 template <int N>
 void DualActiveSet::start_unconstrained() noexcept {
   constexpr int n = N;
-  J_ = J0_;  // fresh L^{-T}: rotations of earlier solves would accumulate rounding
+  // A fresh factor (rotations of earlier solves would accumulate rounding); only the n
+  // columns in use.
+  std::copy_n(j0_->data(), static_cast<std::size_t>(kMaxVariables * n), J_.data());
   // R needs no clearing: add_constraint writes all of column q (zeros below the diagonal).
   // Unconstrained minimiser u = -J J^T f.
   for (int i = 0; i < n; ++i) {

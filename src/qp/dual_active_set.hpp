@@ -20,13 +20,17 @@ enum class GiOutcome { kOptimal, kInfeasible, kIterationLimit };
 class DualActiveSet {
  public:
   explicit DualActiveSet(int max_constraints);
+  // It may point into itself (the factor in use): neither copied nor moved.
+  DualActiveSet(const DualActiveSet&) = delete;
+  DualActiveSet& operator=(const DualActiveSet&) = delete;
 
   /// Factors H (n x n, symmetric) and keeps f; false when a Cholesky pivot is not above
   /// min_pivot_ratio times the largest diagonal entry (not positive definite).
   bool factor(const Matrix& H, const Vector& f, double min_pivot_ratio) noexcept;
-  /// The factor L^{-T} of the last factor() call, and a way to put a saved one back (so that
-  /// an unchanged H is never factored twice).
-  [[nodiscard]] const Square& factor_matrix() const noexcept { return J0_; }
+  /// The factor in use (L^{-T} after factor()), and a way to put a saved one back (so that
+  /// an unchanged H is never factored twice). A loaded or set factor is used in place, not
+  /// copied: it must stay unchanged until the next factor(), load_factor() or set_factor().
+  [[nodiscard]] const Square& factor_matrix() const noexcept { return *j0_; }
   [[nodiscard]] int factor_size() const noexcept { return n_; }
   /// Identifies the factorisation in use: every factor() call makes a new id, and a saved
   /// factor is put back with the id it had.
@@ -84,6 +88,7 @@ class DualActiveSet {
   long box_prefix_starts_ = 0;
   Square L_ = Square::Zero();
   Square J0_ = Square::Zero();  // L^{-T} as factored
+  const Square* j0_ = &J0_;     // the factor in use: J0_ or the caller's
   Square J_ = Square::Zero();
   Square R_ = Square::Zero();
   Vector u_;

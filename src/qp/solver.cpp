@@ -143,6 +143,7 @@ struct Solver::Workspace {
   std::array<Vector, kMaxCones> ctc_offset;    // C_k^T c_k
   std::array<bool, kMaxCones> ctc_ready{};     // ctc holds this solve's cone k
   std::array<bool, kMaxCones> offset_ready{};  // ctc_offset holds this solve's cone k
+  std::array<bool, kMaxCones> offset_zero{};   // and it is 0 (c = 0, as for the speed cap)
   std::array<internal::ConeFactor, kMaxCones> cone_factor;
   std::array<bool, kMaxCones> cone_factor_ready{};  // cone_factor holds this solve's cone k
   internal::Square j_mu;                            // ConeFactor's result
@@ -360,13 +361,16 @@ void Solver::Workspace::prepare_offset(int k) noexcept {
   const Cone& cone = problem->cones[ks];
   const auto rows = cone.C.rows();
   ctc_offset[ks].resize(n);
+  bool zero = true;
   for (int a = 0; a < n; ++a) {
     double sum = 0.0;
     for (Eigen::Index j = 0; j < rows; ++j) {
       sum += cone.C(j, a) * cone.c[j];
     }
     ctc_offset[ks][a] = sum;
+    zero = zero && sum == 0.0;
   }
+  offset_zero[ks] = zero;
   offset_ready[ks] = true;
 }
 
@@ -377,6 +381,9 @@ void Solver::Workspace::set_f_mu() noexcept {
     const auto ks = static_cast<std::size_t>(k);
     if (mu[ks] > 0.0) {
       prepare_offset(k);
+      if (offset_zero[ks]) {
+        continue;
+      }
       const double w = 2.0 * mu[ks];
       for (int a = 0; a < n; ++a) {
         f_mu[a] += w * ctc_offset[ks][a];

@@ -7,7 +7,6 @@
 /// [m + n, m + 2n), cone equalities [m + 2n, m + 2n + num_equalities).
 
 #include <array>
-#include <cmath>
 #include <vector>
 
 #include "cbfstl/qp/problem.hpp"

@@ -14,8 +14,9 @@
 ///    phi(0) <= 0). We find it by Newton on psi(mu) = 1/||C u(mu) + c|| - 1/d (nearly
 ///    linear in mu, exactly so for a pure projection; More-Sorensen) with the derivative
 ///    from the active set's reduced inverse Hessian, safeguarded by a bisection bracket, to
-///    |phi| <= 1e-12 max(1, d). Each evaluation re-runs step 1 warm-started from the
-///    previous active set. Two cones nest: the outer mu's Newton slope is the Schur
+///    |phi| <= 1e-14 max(1, d). Each evaluation re-runs step 1 warm-started from the
+///    previous active set, with the factor of H + 2 mu C^T C made from that of H by a
+///    rank-r update while one cone binds (qp/cone_factor.hpp). Two cones nest: the outer mu's Newton slope is the Schur
 ///    complement that keeps the inner cone on its boundary. A cone whose mu would exceed
 ///    1e10 times its natural scale while still violated is unreachable (infeasible).
 /// 3. Infeasible rows: bisection on the relaxation t of the scaled rows

@@ -16,9 +16,10 @@
 ///    from the active set's reduced inverse Hessian, safeguarded by a bisection bracket, to
 ///    |phi| <= 1e-14 max(1, d). Each evaluation re-runs step 1 warm-started from the
 ///    previous active set, with the factor of H + 2 mu C^T C made from that of H by a
-///    rank-r update while one cone binds (qp/cone_factor.hpp). Two cones nest: the outer mu's Newton slope is the Schur
-///    complement that keeps the inner cone on its boundary. A cone whose mu would exceed
-///    1e10 times its natural scale while still violated is unreachable (infeasible).
+///    rank-r update while one cone binds (qp/cone_factor.hpp). Two cones nest: the outer
+///    mu's Newton slope is the Schur complement that keeps the inner cone on its boundary.
+///    A cone whose mu would exceed 1e10 times its natural scale while still violated is
+///    unreachable (infeasible).
 /// 3. Infeasible rows: bisection on the relaxation t of the scaled rows
 ///    a_i u / ||a_i|| >= b_i / ||a_i|| - t, with steps 1-2 as the feasibility oracle, from
 ///    [0, violation at the solution of the box and cones alone] down to 1e-13 (1 + t);

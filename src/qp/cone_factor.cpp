@@ -11,7 +11,8 @@ namespace {
 // length adds nothing to M^T M that rounding would not: it is left out of Q.
 constexpr double kDependence = 1e-13;
 // Largest diagonal of L accepted: Y's entries are ~1/L_ii, so Y - I loses ~log10(L_ii)
-// digits to cancellation; 1e4 keeps J_mu^T H_mu J_mu = I to ~1e-12.
+// digits to cancellation. At 1e4, two least-violation problems of the reference test ended
+// with dual residuals of 4e-9 and 8e-9; at 100 (two digits) all stay within 1e-9.
 constexpr double kMaxGrowth = 1e2;
 }  // namespace
 

@@ -698,6 +698,7 @@ Status Solver::solve(const Problem& problem, Result& result) noexcept {
         double lo = 0.0;
         double hi = std::max(0.0, internal::max_row_violation(problem, ws.gi.u()));
         std::array<double, kMaxCones> hi_mu = ws.mu;
+        bool kept = false;  // result holds the answer at the feasible hi
         for (int step = 0; step < kMaxBisections && hi - lo > kRelaxationTolerance * (1.0 + hi);
              ++step) {
           // Feasible only with finite cone multipliers, so that the answer has a KKT
@@ -706,16 +707,24 @@ Status Solver::solve(const Problem& problem, Result& result) noexcept {
           if (ws.solve_qp(mid, true) == GiOutcome::kOptimal && !ws.capped) {
             hi = mid;
             hi_mu = ws.mu;
+            // Kept: where a cone only touches the relaxed rows, the re-solve below (a margin
+            // above, from another warm start) can still need a multiplier beyond the cap.
+            ws.fill(result, Status::kInfeasible, mid);
+            kept = true;
           } else {
             lo = mid;
             ws.mu = hi_mu;  // a capped mu is a poor start for the next try
           }
         }
-        hi += kRelaxationMargin * (1.0 + hi);
+        const double relaxed = hi + kRelaxationMargin * (1.0 + hi);
         ws.mu = hi_mu;
-        outcome = ws.solve_qp(hi, true);
+        outcome = ws.solve_qp(relaxed, true);
         if (outcome == GiOutcome::kOptimal) {
-          ws.fill(result, Status::kInfeasible, hi);
+          ws.fill(result, Status::kInfeasible, relaxed);
+        } else if (kept) {
+          outcome = GiOutcome::kOptimal;  // the answer at hi stands
+          result.iterations = ws.iterations;
+          ws.mu = hi_mu;
         }
       }
     }

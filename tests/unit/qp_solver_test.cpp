@@ -280,6 +280,35 @@ TEST(QpSolver, RowAgainstBoxAndCone) {
   EXPECT_NEAR(result.primal_residual, 1.5, 1e-9);
 }
 
+TEST(QpSolver, LeastViolationWhereTheConeOnlyTouchesTheRelaxedRows) {
+  // A random problem (seed 1, problem 59598 of the reference test's generator): the row
+  // conflicts with the box and the cone, and at the least relaxation the cone only touches
+  // the relaxed row, so just above it the multiplier exceeds the cap. The answer is the
+  // least-violation point found by the bisection, with its certificate; it was the clamped
+  // iterate, with no certificate, when only the final re-solve a margin above could give it.
+  Problem problem(capacity(2, 4, 1));
+  problem.H << 6.6841849633938155, 2.1567680653653873, 2.1567680653653873, 0.82169732713376553;
+  problem.f << 1.1668663504050114, 1.4390986494588236;
+  problem.add_row(Eigen::RowVector2d(-1.2871032684323376, -0.18386086892674844),
+                  1.2978259603475097);
+  problem.add_row(Eigen::RowVector2d(0.0, 0.0), -0.62184610112459837);
+  problem.lower << -1.5827069015690975, -0.61883696056264881;
+  problem.upper << kInf, 1.6415230626132669;
+  Eigen::Matrix<double, 3, 2> C;
+  C << -1.6832113836336531, 1.945215599176195, -0.19943322379266576, -0.4598050652026352,
+      -1.638021129991394, -0.85825854124866885;
+  set_cone(problem, 0, C,
+           Eigen::Vector3d(0.61899076368985573, -0.77353201417115325, -2.525396140931421),
+           1.0874698648409487);
+  Solver solver(capacity(2, 4, 1));
+  Result result(capacity(2, 4, 1));
+  ASSERT_EQ(solver.solve(problem, result), Status::kInfeasible);
+  EXPECT_NEAR(result.relaxation, 0.0659375, 1e-6);
+  const auto report = testing::check_kkt(problem, result);
+  EXPECT_TRUE(report.ok(kTol)) << report.describe();
+  EXPECT_LE(result.dual_residual, kTol);
+}
+
 TEST(QpSolver, ZeroRows) {
   // 0 u >= -1 holds; 0 u >= 1 cannot: infeasible, u the optimum of the rest, residual 1.
   Problem problem(capacity(2));

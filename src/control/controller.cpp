@@ -177,9 +177,7 @@ double Controller::max_yaw_rate() const noexcept {
 
 void Controller::add_term_rows(const cbf::BarrierTerm& term, TermKind kind,
                                const cbf::TermInput& input, double gain, int slack_column,
-                               StepResult& result) noexcept {
-  // Hard rows (no slack) get the sampled-data margin; see ControllerSettings::sampling_period.
-  const double arc_dip_rate = slack_column < 0 ? arc_dip_rate_ : 0.0;
+                               double arc_dip_rate, StepResult& result) noexcept {
   const int written = term.write(input, std::span<cbf::BarrierSample>(samples_));
   TermReport& report = result.terms[static_cast<int>(kind)];
   report.rows = written;
@@ -250,18 +248,23 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
 
   num_row_terms_ = 0;
   row_start_[0] = 0;
-  arc_dip_rate_ = settings_.sampling_period > 0.0
-                      ? 0.5 * max_yaw_rate() * settings_.max_speed * settings_.sampling_period
-                      : 0.0;
+  // Hard rows (no slack) get the sampled-data margin; see ControllerSettings::sampling_period.
+  const double arc_dip_rate =
+      settings_.sampling_period > 0.0
+          ? 0.5 * max_yaw_rate() * settings_.max_speed * settings_.sampling_period
+          : 0.0;
   if (separate_safety_rows_) {
-    add_term_rows(obstacle_term_, TermKind::kObstacles, input, settings_.obstacle_gain, -1, result);
-    add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain, -1, result);
+    add_term_rows(obstacle_term_, TermKind::kObstacles, input, settings_.obstacle_gain, -1,
+                  arc_dip_rate, result);
+    add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain, -1, arc_dip_rate,
+                  result);
   }
   if (settings_.enable_fov) {
     add_term_rows(fov_term_, TermKind::kFieldOfView, input, settings_.fov_gain, fov_slack_column_,
-                  result);
+                  0.0, result);
   }
-  add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_, result);
+  add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_, 0.0,
+                result);
 
   const qp::Status qp_status = solver_.solve(problem_, qp_result_);
   result.qp_status = qp_status;

@@ -56,8 +56,10 @@ class Controller {
                                               int& dropped) noexcept;
   void build_cost(const Observation& observation) noexcept;
   double max_yaw_rate() const noexcept;
+  /// Writes the term's rows; arc_dip_rate > 0 adds the sampled-data margin (hard rows only).
   void add_term_rows(const cbf::BarrierTerm& term, TermKind kind, const cbf::TermInput& input,
-                     double gain, int slack_column, StepResult& result) noexcept;
+                     double gain, int slack_column, double arc_dip_rate,
+                     StepResult& result) noexcept;
   void fill_result(const model::State& x, StepResult& result) noexcept;
   void fail(StepStatus status, StepResult& result) noexcept;
 
@@ -73,9 +75,10 @@ class Controller {
   int stl_slack_column_;
   int fov_slack_column_;
 
-  // Per-step storage, sized at construction.
-  model::Input input_lower_;  // the model's box, constant
+  model::Input input_lower_;  // the model's wheel box, read at construction
   model::Input input_upper_;
+
+  // Per-step storage, sized at construction.
   model::InputMatrix g_;
   model::State drift_;
   std::vector<cbf::BarrierSample> samples_;
@@ -84,7 +87,6 @@ class Controller {
   std::array<TermKind, kNumTermKinds> row_term_{};
   std::array<int, kNumTermKinds + 1> row_start_{};
   int num_row_terms_ = 0;
-  double arc_dip_rate_ = 0.0;  // the hard rows' sampled-data margin per unit gradient
   std::vector<cbf::Person> people_buffer_;
   std::vector<std::pair<double, int>> people_order_;
   qp::Problem problem_;

@@ -1,2 +1,2 @@
 cbfstl_add_module(qp SOURCES problem.cpp result.cpp constraint_set.cpp cone_factor.cpp
-                  dual_active_set.cpp residuals.cpp solver.cpp DEPS Eigen3::Eigen)
+                  cone_model.cpp dual_active_set.cpp residuals.cpp solver.cpp DEPS Eigen3::Eigen)

@@ -117,6 +117,42 @@ double DualActiveSet::reduced_product(const Vector& g, const Vector& h) const no
   return sum;
 }
 
+void DualActiveSet::reduced_gram(const ConeMatrix& C, ConeModel::Gram& M) const noexcept {
+  with_size(n_, [&](auto size) { reduced_gram_n<size()>(C, M); });
+}
+
+template <int N>
+void DualActiveSet::reduced_gram_n(const ConeMatrix& C, ConeModel::Gram& M) const noexcept {
+  constexpr int n = N;
+  const auto rows = static_cast<int>(C.rows());
+  // W = C J2 row by row (C's rows copied out first: its stride is a run-time size); M = W W^T.
+  std::array<std::array<double, n>, kMaxConeSize> w{};
+  for (int a = 0; a < rows; ++a) {
+    std::array<double, n> c{};
+    for (int i = 0; i < n; ++i) {
+      c[static_cast<std::size_t>(i)] = C(a, i);
+    }
+    for (int j = q_; j < n; ++j) {
+      double s = 0.0;
+      for (int i = 0; i < n; ++i) {
+        s += J_(i, j) * c[static_cast<std::size_t>(i)];
+      }
+      w[static_cast<std::size_t>(a)][static_cast<std::size_t>(j)] = s;
+    }
+  }
+  for (int a = 0; a < rows; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      double s = 0.0;
+      for (int j = q_; j < n; ++j) {
+        s += w[static_cast<std::size_t>(a)][static_cast<std::size_t>(j)] *
+             w[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)];
+      }
+      M[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = s;
+      M[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)] = s;
+    }
+  }
+}
+
 GiOutcome DualActiveSet::solve(ConstraintSet& set, const int* warm, int num_warm,
                                int iteration_limit, int& iterations,
                                bool reuse_box_prefix) noexcept {

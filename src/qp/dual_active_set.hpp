@@ -11,6 +11,7 @@
 
 #include "cbfstl/qp/problem.hpp"
 #include "qp/box_prefix.hpp"
+#include "qp/cone_model.hpp"
 #include "qp/constraint_set.hpp"
 
 namespace cbfstl::qp::internal {
@@ -62,6 +63,8 @@ class DualActiveSet {
   }
   /// ||J2^T g||^2 and (J2^T g)^T (J2^T h): g^T G h with G the reduced inverse Hessian.
   [[nodiscard]] double reduced_product(const Vector& g, const Vector& h) const noexcept;
+  /// M = (C J2)(C J2)^T for a cone's C (rows x n): the matrix of its ConeModel.
+  void reduced_gram(const ConeMatrix& C, ConeModel::Gram& M) const noexcept;
 
  private:
   template <int N>
@@ -75,6 +78,8 @@ class DualActiveSet {
   void drop_constraint(int k) noexcept;
   template <int N>
   void start_unconstrained() noexcept;
+  template <int N>
+  void reduced_gram_n(const ConeMatrix& C, ConeModel::Gram& M) const noexcept;
   [[nodiscard]] bool prefix_matches(const ConstraintSet& set, const int* warm,
                                     int length) const noexcept;
   void save_prefix(const ConstraintSet& set, const int* warm, int length) noexcept;

@@ -11,13 +11,13 @@
 ///    QP with H + 2 mu C^T C and f + 2 mu C^T c, whose solution u(mu) is unique and
 ///    continuous, and phi(mu) = ||C u(mu) + c|| - d is non-increasing (it is the derivative
 ///    of the concave dual function). The cone's mu solves phi(mu) = 0 (or mu = 0 with
-///    phi(0) <= 0). We find it by Newton on psi(mu) = 1/||C u(mu) + c|| - 1/d (nearly
-///    linear in mu, exactly so for a pure projection; More-Sorensen) with the derivative
-///    from the active set's reduced inverse Hessian, safeguarded by a bisection bracket, to
-///    |phi| <= 1e-14 max(1, d). Each evaluation re-runs step 1 warm-started from the
-///    previous active set, with the factor of H + 2 mu C^T C made from that of H by a
-///    rank-r update while one cone binds (qp/cone_factor.hpp). Two cones nest: the outer
-///    mu's Newton slope is the Schur complement that keeps the inner cone on its boundary.
+///    phi(0) <= 0). Each step on mu goes to the root of the cone's model with the active set
+///    held (qp/cone_model.hpp: r(mu + delta) = (I + 2 delta M)^{-1} r(mu), exact while the
+///    active set stays), safeguarded by a bisection bracket, to |phi| <= 1e-14 max(1, d).
+///    Each evaluation re-runs step 1 warm-started from the previous active set, with the
+///    factor of H + 2 mu C^T C made from that of H by a rank-r update while one cone binds
+///    (qp/cone_factor.hpp). Two cones nest: the outer mu's Newton slope is the Schur
+///    complement that keeps the inner cone on its boundary.
 ///    A cone whose mu would exceed 1e10 times its natural scale while still violated is
 ///    unreachable (infeasible).
 /// 3. Infeasible rows: bisection on the relaxation t of the scaled rows
@@ -36,6 +36,7 @@
 
 #include "cbfstl/error.hpp"
 #include "qp/cone_factor.hpp"
+#include "qp/cone_model.hpp"
 #include "qp/constraint_set.hpp"
 #include "qp/dual_active_set.hpp"
 #include "qp/fixed_size.hpp"
@@ -115,6 +116,9 @@ struct Solver::Workspace {
   void prepare_offset(int k) noexcept;
   void set_f_mu() noexcept;  // f + sum 2 mu C^T c
   GiOutcome solve_level(int level) noexcept;
+  [[nodiscard]] bool inner_binding(int level) const noexcept;  // a cone below level binds
+  double held_root(int level) noexcept;                        // ConeModel's next mu
+  double nested_newton(int level) noexcept;                    // Newton's, inner cones binding
   GiOutcome solve_qp(double shift, bool rows) noexcept;
   double cone_gap(int k) noexcept;     // ||C_k u + c_k|| - d_k; the residual into `residual`
   void cone_gradient(int k) noexcept;  // gradient[k] = C_k^T residual, after cone_gap(k)
@@ -149,6 +153,7 @@ struct Solver::Workspace {
   std::array<internal::ConeFactor, kMaxCones> cone_factor;
   std::array<bool, kMaxCones> cone_factor_ready{};  // cone_factor holds this solve's cone k
   internal::Square j_mu;                            // ConeFactor's result
+  internal::ConeModel model;                        // held_root's
   std::array<int, kMaxCones> soc{};
   int num_soc = 0;
   std::array<int, kMaxVariables> warm{};
@@ -427,6 +432,57 @@ bool Solver::Workspace::factor_mu() noexcept {
   return gi.factor(H_mu, f_mu, 0.0);
 }
 
+bool Solver::Workspace::inner_binding(int level) const noexcept {
+  for (int l = level + 1; l < num_soc; ++l) {
+    if (mu[static_cast<std::size_t>(soc[static_cast<std::size_t>(l)])] > 0.0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The root of the cone's model with the active set held (qp/cone_model.hpp); cone_gap(k)
+// has left the residual at this mu.
+double Solver::Workspace::held_root(int level) noexcept {
+  const int k = soc[static_cast<std::size_t>(level)];
+  const auto ks = static_cast<std::size_t>(k);
+  const Cone& cone = problem->cones[ks];
+  model.rows = static_cast<int>(cone.C.rows());
+  for (int j = 0; j < model.rows; ++j) {
+    model.r0[static_cast<std::size_t>(j)] = residual[j];
+  }
+  gi.reduced_gram(cone.C, model.gram);
+  return model.root(mu[ks], cone.d);
+}
+
+// With an inner cone binding too, one Newton step on psi = 1/||r|| - 1/d: psi' = 2 g^T G g /
+// ||r||^3, G the reduced inverse Hessian, less the part each inner binding cone takes back to
+// stay on its boundary.
+double Solver::Workspace::nested_newton(int level) noexcept {
+  const int k = soc[static_cast<std::size_t>(level)];
+  const auto ks = static_cast<std::size_t>(k);
+  cone_gradient(k);
+  double slope = gi.reduced_product(gradient[ks], gradient[ks]);
+  for (int l = level + 1; l < num_soc; ++l) {
+    const auto k2 = static_cast<std::size_t>(soc[static_cast<std::size_t>(l)]);
+    if (mu[k2] > 0.0) {
+      cone_gap(static_cast<int>(k2));  // its residual at this u, for its gradient
+      cone_gradient(static_cast<int>(k2));
+      const double m12 = gi.reduced_product(gradient[ks], gradient[k2]);
+      const double m22 = gi.reduced_product(gradient[k2], gradient[k2]);
+      if (m22 > 0.0) {
+        slope -= m12 * m12 / m22;
+      }
+    }
+  }
+  const double r = norm[ks];
+  const double d = problem->cones[ks].d;
+  if (r > 0.0 && slope > 0.0) {
+    return mu[ks] + (1.0 / d - 1.0 / r) * r * r * r / (2.0 * slope);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 GiOutcome Solver::Workspace::solve_level(int level) noexcept {
   if (level == num_soc) {
     return evaluate();
@@ -463,27 +519,7 @@ GiOutcome Solver::Workspace::solve_level(int level) noexcept {
     if (hi < kInf && hi - lo <= 4.0 * kEps * hi) {
       return GiOutcome::kOptimal;  // phi is continuous: the root is pinned to rounding
     }
-    // Newton on psi = 1/||r|| - 1/d: psi' = 2 g^T G g / ||r||^3, G the reduced inverse
-    // Hessian, less the part an inner active cone takes back to stay on its boundary.
-    cone_gradient(k);
-    double slope = gi.reduced_product(gradient[ks], gradient[ks]);
-    for (int l = level + 1; l < num_soc; ++l) {
-      const auto k2 = static_cast<std::size_t>(soc[static_cast<std::size_t>(l)]);
-      if (mu[k2] > 0.0) {
-        cone_gap(static_cast<int>(k2));  // its residual at this u, for its gradient
-        cone_gradient(static_cast<int>(k2));
-        const double m12 = gi.reduced_product(gradient[ks], gradient[k2]);
-        const double m22 = gi.reduced_product(gradient[k2], gradient[k2]);
-        if (m22 > 0.0) {
-          slope -= m12 * m12 / m22;
-        }
-      }
-    }
-    const double r = norm[ks];
-    double next = std::numeric_limits<double>::quiet_NaN();
-    if (r > 0.0 && slope > 0.0) {
-      next = mu_k + (1.0 / d - 1.0 / r) * r * r * r / (2.0 * slope);
-    }
+    double next = inner_binding(level) ? nested_newton(level) : held_root(level);
     if (std::abs(next - mu_k) <= 4.0 * kEps * mu_k) {
       if (std::abs(gap) <= kConeStagnation * std::max(1.0, d)) {
         return GiOutcome::kOptimal;  // Newton has converged to rounding
@@ -492,9 +528,9 @@ GiOutcome Solver::Workspace::solve_level(int level) noexcept {
     }
     if (hi == kInf && gap > 0.0 && last_gap > 0.0 && gap > kSlowProgress * last_gap &&
         next > mu_k) {
-      // Still below the root and Newton only creeps towards it (psi bends, or the active set
-      // changes at every step): overshoot, so that an upper bracket is found and the
-      // bracketed steps below take over.
+      // Still below the root and the steps only creep towards it (the active set changes at
+      // every step, so that each model's root lies short of the real one): overshoot, so
+      // that an upper bracket is found and the bracketed steps below take over.
       next = mu_k + kAcceleration * (next - mu_k);
     }
     last_gap = gap > 0.0 ? gap : 0.0;

@@ -34,9 +34,13 @@ struct Capacity {
   void validate() const;
 };
 
+/// A cone's C: at most kMaxConeSize x kMaxVariables, in fixed storage.
+using ConeMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxConeSize, kMaxVariables>;
+
 /// ||C u + c|| <= d.
 struct Cone {
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxConeSize, kMaxVariables> C;
+  ConeMatrix C;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxConeSize, 1> c;
   double d = 0.0;
 };

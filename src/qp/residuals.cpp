@@ -103,6 +103,22 @@ void compute_residuals_n(const Problem& problem, Result& result, const Eigen::Ve
   for (int v = 0; v < n; ++v) {
     u[static_cast<std::size_t>(v)] = result.u[v];
   }
+  // H u, for the objective and the stationarity: H is n x n (validated), so its column
+  // stride is the compile-time n.
+  std::array<double, n> hu{};
+  const double* h = problem.H.data();
+  for (int w = 0; w < n; ++w) {
+    const double uw = u[static_cast<std::size_t>(w)];
+    for (int v = 0; v < n; ++v) {
+      hu[static_cast<std::size_t>(v)] += h[v + w * n] * uw;
+    }
+  }
+  double objective = 0.0;
+  for (int v = 0; v < n; ++v) {
+    const auto vs = static_cast<std::size_t>(v);
+    objective += u[vs] * (0.5 * hu[vs] + problem.f[v]);
+  }
+  result.objective = objective;
   result.primal_residual = primal_residual_n<n>(problem, u, inv_norm, row_violation);
   if (!certificate) {
     result.dual_residual = std::numeric_limits<double>::quiet_NaN();
@@ -114,12 +130,9 @@ void compute_residuals_n(const Problem& problem, Result& result, const Eigen::Ve
   std::array<double, kMaxVariables> stationarity{};
   double scale = 0.0;
   for (int v = 0; v < n; ++v) {
-    double hu = 0.0;
-    for (int w = 0; w < n; ++w) {
-      hu += problem.H(v, w) * u[static_cast<std::size_t>(w)];
-    }
-    stationarity[static_cast<std::size_t>(v)] = hu + problem.f[v];
-    scale = std::max({scale, std::abs(hu), std::abs(problem.f[v])});
+    const auto vs = static_cast<std::size_t>(v);
+    stationarity[vs] = hu[vs] + problem.f[v];
+    scale = std::max({scale, std::abs(hu[vs]), std::abs(problem.f[v])});
   }
 
   // Complementarity as the NCP function min(|multiplier|, |slack|), both relative; the
@@ -236,8 +249,9 @@ void compute_residuals_n(const Problem& problem, Result& result, const Eigen::Ve
 
 }  // namespace
 
-void compute_residuals(const Problem& problem, Result& result, const Eigen::VectorXd& inv_norm,
-                       const double* row_violation, bool certificate) noexcept {
+void compute_objective_and_residuals(const Problem& problem, Result& result,
+                                     const Eigen::VectorXd& inv_norm, const double* row_violation,
+                                     bool certificate) noexcept {
   with_size(problem.num_variables(), [&](auto size) {
     compute_residuals_n<size()>(problem, result, inv_norm, row_violation, certificate);
   });

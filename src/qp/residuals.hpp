@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// The certificate numbers of a Result (primal_residual, dual_residual, complementarity),
-/// computed from the problem data and the returned point and multipliers alone.
+/// The numbers a Result reports about its point: the objective and the certificate
+/// (primal_residual, dual_residual, complementarity), computed from the problem data and
+/// the returned point and multipliers alone.
 
 #include "cbfstl/qp/problem.hpp"
 #include "cbfstl/qp/result.hpp"
@@ -11,15 +12,17 @@ namespace cbfstl::qp::internal {
 /// Largest scaled violation of the non-zero rows alone (may be negative: all strictly hold).
 [[nodiscard]] double max_row_violation(const Problem& problem, const Vector& u) noexcept;
 
-/// Fills result.primal_residual, dual_residual and complementarity of a result as the solver
-/// fills it (a multiplier on at most n rows); the rows are taken as relaxed by
+/// Fills result.objective, primal_residual, dual_residual and complementarity of a result as the
+/// solver fills it (a multiplier on at most n rows); the rows are taken as relaxed by
 /// result.relaxation for the dual quantities. `inv_norm` holds 1/||a_i|| (0 for zero rows).
 /// `row_violation`, when given, is the rows' part of primal_residual at result.u, already
 /// known (ConstraintSet::scanned_row_violation); the rows are then visited only where
 /// result.active lists them, so it must list every row with a multiplier, and `inv_norm` is
 /// read only there.
 /// `certificate` false: primal_residual only; dual_residual and complementarity become NaN.
-void compute_residuals(const Problem& problem, Result& result, const Eigen::VectorXd& inv_norm,
-                       const double* row_violation = nullptr, bool certificate = true) noexcept;
+void compute_objective_and_residuals(const Problem& problem, Result& result,
+                                     const Eigen::VectorXd& inv_norm,
+                                     const double* row_violation = nullptr,
+                                     bool certificate = true) noexcept;
 
 }  // namespace cbfstl::qp::internal

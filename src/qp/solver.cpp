@@ -124,7 +124,8 @@ struct Solver::Workspace {
   void cone_gradient(int k) noexcept;  // gradient[k] = C_k^T residual, after cone_gap(k)
   void fill(Result& result, Status status, double relaxation) noexcept;
   void fill_point(Result& result, Status status, const Vector& u) noexcept;
-  void set_point(Result& result, Status status, const Vector& u) noexcept;  // no residuals
+  // The point and zero multipliers; no objective, no residuals.
+  void set_point(Result& result, Status status, const Vector& u) noexcept;
 
   Capacity capacity;
   SolverSettings settings;
@@ -263,18 +264,24 @@ bool Solver::Workspace::prepare_cones() noexcept {
 double Solver::Workspace::cone_gap(int k) noexcept {
   const auto ks = static_cast<std::size_t>(k);
   const Cone& cone = problem->cones[ks];
-  const Vector& u = gi.u();
   const int rows = static_cast<int>(cone.C.rows());
   residual.resize(rows);
-  double sum = 0.0;
-  for (int j = 0; j < rows; ++j) {
-    double r = cone.c[j];
-    for (int v = 0; v < n; ++v) {
-      r += cone.C(j, v) * u[v];
+  // Raw column-major C (stride: its rows) and n fixed: called at every evaluation.
+  const double* C = cone.C.data();
+  const double* u = gi.u().data();
+  const double sum = internal::with_size(n, [&](auto size) {
+    constexpr int nn = size();
+    double squares = 0.0;
+    for (int j = 0; j < rows; ++j) {
+      double r = cone.c[j];
+      for (int v = 0; v < nn; ++v) {
+        r += C[j + v * rows] * u[v];
+      }
+      residual[j] = r;
+      squares += r * r;
     }
-    residual[j] = r;
-    sum += r * r;
-  }
+    return squares;
+  });
   norm[ks] = std::sqrt(sum);
   return norm[ks] - cone.d;
 }
@@ -567,24 +574,13 @@ GiOutcome Solver::Workspace::solve_qp(double shift, bool rows) noexcept {
 
 void Solver::Workspace::fill_point(Result& result, Status status, const Vector& u) noexcept {
   set_point(result, status, u);
-  internal::compute_residuals(*problem, result, set.inv_norms(), nullptr, settings.certificate);
+  internal::compute_objective_and_residuals(*problem, result, set.inv_norms(), nullptr,
+                                            settings.certificate);
 }
 
 void Solver::Workspace::set_point(Result& result, Status status, const Vector& u) noexcept {
   result.status = status;
   result.u = u;
-  result.objective = internal::with_size(n, [&](auto size) {
-    constexpr int nn = size();
-    double objective = 0.0;
-    for (int a = 0; a < nn; ++a) {
-      double hu = 0.0;
-      for (int b = 0; b < nn; ++b) {
-        hu += problem->H(a, b) * u[b];
-      }
-      objective += u[a] * (0.5 * hu + problem->f[a]);
-    }
-    return objective;
-  });
   result.iterations = iterations;
   result.row_multipliers.head(problem->num_rows()).setZero();
   result.bound_multipliers.setZero(n);
@@ -643,10 +639,11 @@ void Solver::Workspace::fill(Result& result, Status status, double relaxation) n
   // computed above.
   if (set.scanned_at(result.u)) {
     const double row_violation = set.scanned_row_violation();
-    internal::compute_residuals(*problem, result, set.known_inv_norms(), &row_violation,
-                                settings.certificate);
+    internal::compute_objective_and_residuals(*problem, result, set.known_inv_norms(),
+                                              &row_violation, settings.certificate);
   } else {
-    internal::compute_residuals(*problem, result, set.inv_norms(), nullptr, settings.certificate);
+    internal::compute_objective_and_residuals(*problem, result, set.inv_norms(), nullptr,
+                                              settings.certificate);
   }
 }
 

@@ -15,6 +15,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // metric) is below this fraction of its length is treated as linearly dependent: exact
 // duplicates and combinations leave ~1e-16, genuine constraints far more.
 constexpr double kDependence = 1e-12;
+// Entries of d to zero from which add_constraint reflects a row in instead of rotating it
+// (measured on the QP and controller benchmarks, docs/performance.md).
+constexpr int kReflectFrom = 3;
 
 // Rotates (a, b) to (h, 0); returns false when b is already 0.
 bool givens(double a, double b, double& c, double& s) noexcept {
@@ -286,7 +289,7 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
       if (t2 <= t1) {
         lambda_[static_cast<std::size_t>(q_)] = lambda_p;
         active_[static_cast<std::size_t>(q_)] = p;
-        add_constraint<N>();
+        add_constraint<N>(set.is_bound(p));
         is_active_[static_cast<std::size_t>(p)] = 1;
         if (!from_warm && ++iterations > iteration_limit) {
           return GiOutcome::kIterationLimit;
@@ -426,9 +429,66 @@ bool DualActiveSet::restore_prefix(const ConstraintSet& set) noexcept {
 }
 
 template <int N>
-void DualActiveSet::add_constraint() noexcept {
+void DualActiveSet::add_constraint(bool bound) noexcept {
   constexpr int n = N;
-  // Zero d[q+1..n) from the bottom by rotations applied to the columns of J.
+  // Zero d[q+1..n). Rotations take a division and a root per entry in a chain of dependent
+  // steps; one Householder reflection takes one of each for all of them, at 2 n^2 products.
+  // With three or more entries to zero (the first rows of a solve) the chain costs more
+  // than the products (the QP benchmark's p50 ~10 % faster); nearer a full active set the
+  // rotations are cheaper. A box bound's normal is a unit vector, and rotations keep the
+  // exact zeros it leaves (a controller with nothing to do commands exactly 0; a reflection
+  // left ~1e-16 there), so bounds are always rotated in.
+  if (!bound && n - 1 - q_ >= kReflectFrom) {
+    reflect<N>();
+  } else {
+    rotate<N>();
+  }
+  for (int i = 0; i < n; ++i) {
+    R_(i, q_) = i <= q_ ? d_[static_cast<std::size_t>(i)] : 0.0;
+  }
+  ++q_;
+}
+
+// d[q] becomes beta = -sign(alpha) ||d[q..n)||, alpha = d[q], by P = I - v v^T / (beta (beta -
+// alpha)) on the columns q..n-1 of J, v = (alpha - beta, d[q+1..n)) (no cancellation in
+// alpha - beta). d[q+1..n) is left as it was: only d[0..q] is read afterwards.
+template <int N>
+void DualActiveSet::reflect() noexcept {
+  constexpr int n = N;
+  double tail = 0.0;
+  for (int j = q_ + 1; j < n; ++j) {
+    tail += d_[j] * d_[j];
+  }
+  if (tail == 0.0) {
+    return;
+  }
+  const double alpha = d_[q_];
+  const double beta = -std::copysign(std::sqrt(alpha * alpha + tail), alpha);
+  // v is 0 in the columns before q: the loops run over all n columns (unrolled, n is fixed)
+  // and leave those columns exactly as they were (x - w * 0 = x).
+  std::array<double, n> v{};
+  v[q_] = alpha - beta;
+  for (int j = q_ + 1; j < n; ++j) {
+    v[j] = d_[j];
+  }
+  const double scale = 1.0 / (beta * (beta - alpha));
+  for (int i = 0; i < n; ++i) {
+    double w = 0.0;
+    for (int j = 0; j < n; ++j) {
+      w += J_(i, j) * v[j];
+    }
+    w *= scale;
+    for (int j = 0; j < n; ++j) {
+      J_(i, j) -= w * v[j];
+    }
+  }
+  d_[q_] = beta;
+}
+
+// From the bottom, rotations of neighbouring columns of J.
+template <int N>
+void DualActiveSet::rotate() noexcept {
+  constexpr int n = N;
   for (int j = n - 1; j > q_ && j > 0; --j) {  // (j > 0 always holds; it tells the compiler)
     double c = 0.0;
     double s = 0.0;
@@ -444,10 +504,6 @@ void DualActiveSet::add_constraint() noexcept {
       J_(i, j) = -s * a + c * b;
     }
   }
-  for (int i = 0; i < n; ++i) {
-    R_(i, q_) = i <= q_ ? d_[static_cast<std::size_t>(i)] : 0.0;
-  }
-  ++q_;
 }
 
 template <int N>

@@ -73,7 +73,11 @@ class DualActiveSet {
   GiOutcome solve_n(ConstraintSet& set, const int* warm, int num_warm, int iteration_limit,
                     int& iterations, bool reuse_box_prefix) noexcept;
   template <int N>
-  void add_constraint() noexcept;
+  void add_constraint(bool bound) noexcept;
+  template <int N>
+  void reflect() noexcept;  // add_constraint's two ways to zero d[q+1..n)
+  template <int N>
+  void rotate() noexcept;
   template <int N>
   void drop_constraint(int k) noexcept;
   template <int N>

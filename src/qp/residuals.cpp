@@ -95,8 +95,9 @@ double primal_residual_n(const Problem& problem, const std::array<double, N>& u,
 }
 
 template <int N>
-void compute_residuals_n(const Problem& problem, Result& result, const Eigen::VectorXd& inv_norm,
-                         const double* row_violation, bool certificate) noexcept {
+void compute_objective_and_residuals_n(const Problem& problem, Result& result,
+                                       const Eigen::VectorXd& inv_norm, const double* row_violation,
+                                       bool certificate) noexcept {
   constexpr int n = N;
   const int m = problem.num_rows();
   std::array<double, n> u{};
@@ -253,7 +254,8 @@ void compute_objective_and_residuals(const Problem& problem, Result& result,
                                      const Eigen::VectorXd& inv_norm, const double* row_violation,
                                      bool certificate) noexcept {
   with_size(problem.num_variables(), [&](auto size) {
-    compute_residuals_n<size()>(problem, result, inv_norm, row_violation, certificate);
+    compute_objective_and_residuals_n<size()>(problem, result, inv_norm, row_violation,
+                                              certificate);
   });
 }
 

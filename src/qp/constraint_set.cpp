@@ -12,6 +12,9 @@ namespace cbfstl::qp::internal {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Two doubles in one SSE2 register (the GCC and Clang vector extension), lane by lane
+// the same rounding as two scalars.
+using Pair = double __attribute__((vector_size(16)));
 }  // namespace
 
 ConstraintSet::ConstraintSet(const Capacity& capacity)
@@ -28,7 +31,7 @@ bool ConstraintSet::prepare(const Problem& problem, double tolerance) noexcept {
   // Each row's norm, finiteness and zero-ness are found when the row is first needed (a scan
   // of the rows, a warm start, an active row): most rows of an answer are never needed
   // beyond the scan, which reads every row once anyway.
-  inv_norm_.head(m_).setConstant(-1.0);
+  std::fill_n(inv_norm_.data(), m_, -1.0);
   finite_rows_ = true;
   rows_checked_ = m_ == 0;
   zero_row_violation_ = 0.0;
@@ -135,7 +138,8 @@ void ConstraintSet::orient_equality(int p, const Vector& u) noexcept {
   }
 }
 
-int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& active) noexcept {
+int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& active,
+                                 double& slack) noexcept {
   int best = -1;
   double best_slack = 0.0;
   auto consider = [&](int p, double s) {
@@ -146,8 +150,9 @@ int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& activ
   };
   if (rows_enabled_ && m_ > 0) {
     // The scan dominates large problems: raw rows, the size a compile-time constant.
+    // Row-major A with n columns (validated), so row i starts at a + i n.
     const double* a = problem_->A.data();
-    const Eigen::Index stride = problem_->A.cols();
+    const double* b = problem_->b.data();
     // Each row's unrelaxed slack is at hand here: the least of them (or 0 when all hold) is
     // the row violation of the answer once this scan finds nothing violated
     // (scanned_row_violation).
@@ -157,33 +162,59 @@ int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& activ
     with_size(n_, [&](auto size) {
       constexpr int n = size();
       std::array<double, n> x{};
+      scan_u_.resize(n);
       for (int v = 0; v < n; ++v) {
         x[static_cast<std::size_t>(v)] = u[v];
+        scan_u_[v] = u[v];
       }
-      for (int i = 0; i < m_; ++i, a += stride) {
-        double s = 0.0;
-        for (int v = 0; v < n; ++v) {
-          s += a[v] * x[static_cast<std::size_t>(v)];
-        }
-        // A row that holds unscaled holds scaled: only a violated row needs its norm.
-        const double gap = s - problem_->b[i];
-        finite += gap * 0.0;  // NaN once a row or its b is not finite
+      // A row that holds unscaled holds scaled: only a violated row needs its norm.
+      auto check = [&](int i, double s, double gap) {
         if (gap < 0.0) {
           const double inv = inv_norm(i);
           if (inv == 0.0) {
-            zero_rows = std::max(zero_rows, problem_->b[i]);  // a zero row with b > 0
-            continue;
+            zero_rows = std::max(zero_rows, b[i]);  // a zero row with b > 0
+            return;
           }
-          const double unrelaxed = s * inv - problem_->b[i] * inv;
+          const double unrelaxed = s * inv - b[i] * inv;
           least = std::min(least, unrelaxed);
           consider(i, unrelaxed + shift_);
         }
+      };
+      // Two rows at a time in the two lanes of one register, each summed in row_dot's order
+      // (so that slack() agrees bit for bit): the scan reads every row at every optimum.
+      std::array<Pair, n> xx{};
+      for (int v = 0; v < n; ++v) {
+        xx[static_cast<std::size_t>(v)] =
+            Pair{x[static_cast<std::size_t>(v)], x[static_cast<std::size_t>(v)]};
+      }
+      Pair finite2 = {0.0, 0.0};
+      int i = 0;
+      for (; i + 2 <= m_; i += 2, a += 2 * n) {
+        Pair sum = {0.0, 0.0};
+        for (int v = 0; v < n; ++v) {
+          sum += Pair{a[v], a[v + n]} * xx[static_cast<std::size_t>(v)];
+        }
+        const Pair gap = sum - Pair{b[i], b[i + 1]};
+        finite2 += gap * 0.0;  // NaN once a row or its b is not finite
+        if (gap[0] < 0.0 || gap[1] < 0.0) {
+          check(i, sum[0], gap[0]);
+          check(i + 1, sum[1], gap[1]);
+        }
+      }
+      finite += finite2[0] + finite2[1];
+      if (i < m_) {
+        double s0 = 0.0;
+        for (int v = 0; v < n; ++v) {
+          s0 += a[v] * x[static_cast<std::size_t>(v)];
+        }
+        const double gap0 = s0 - b[i];
+        finite += gap0 * 0.0;
+        check(i, s0, gap0);
       }
     });
     finite_rows_ = finite_rows_ && finite == 0.0;
     zero_row_violation_ = zero_rows;
     rows_checked_ = true;
-    scan_u_ = u;
     scan_violation_ = std::max(-least, zero_rows);
     scan_valid_ = true;
   }
@@ -193,8 +224,9 @@ int ConstraintSet::most_violated(const Vector& u, const std::vector<char>& activ
   }
   for (int e = 0; e < num_equalities_; ++e) {
     const int p = m_ + 2 * n_ + e;
-    consider(p, -std::abs(slack(p, u)));
+    consider(p, -std::abs(this->slack(p, u)));  // an oriented equality's slack: exact negation
   }
+  slack = best_slack;
   return best;
 }
 

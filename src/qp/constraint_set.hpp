@@ -79,8 +79,10 @@ class ConstraintSet {
   /// Turns equality p so that its current slack is <= 0 (equalities are handled as the
   /// inequality they violate).
   void orient_equality(int p, const Vector& u) noexcept;
-  /// The most violated constraint with active[p] == 0, or -1 when all hold.
-  [[nodiscard]] int most_violated(const Vector& u, const std::vector<char>& active) noexcept;
+  /// The most violated constraint with active[p] == 0, or -1 when all hold; `slack` gets
+  /// its slack(p, u), bit for bit (after orient_equality for an equality).
+  [[nodiscard]] int most_violated(const Vector& u, const std::vector<char>& active,
+                                  double& slack) noexcept;
 
   /// Whether the last most_violated() scan of the enabled rows (since prepare) was at
   /// exactly this u. The solver's final scan is at its answer, so the answer's row

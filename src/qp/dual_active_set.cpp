@@ -48,7 +48,7 @@ DualActiveSet::DualActiveSet(int max_constraints)
 bool DualActiveSet::factor(const Matrix& H, const Vector& f, double min_pivot_ratio) noexcept {
   factor_id_ = ++next_factor_id_;
   n_ = static_cast<int>(H.rows());
-  f_ = f;
+  f_ = &f;
   return with_size(n_, [&](auto size) { return factor_n<size()>(H, min_pivot_ratio); });
 }
 
@@ -90,20 +90,30 @@ bool DualActiveSet::factor_n(const Matrix& H, double min_pivot_ratio) noexcept {
   }
   J0_ = J_;
   j0_ = &J0_;
+  bool diagonal = true;  // as L^{-T} is for a diagonal H: its exact zeros are then skipped
+  for (int c = 1; c < n; ++c) {
+    for (int i = 0; i < c; ++i) {
+      diagonal = diagonal && J0_(i, c) == 0.0;
+    }
+  }
+  j0_diagonal_ = diagonal;
   return true;
 }
 
-void DualActiveSet::load_factor(const Square& inverse_factor, int n, long id) noexcept {
+void DualActiveSet::load_factor(const Square& inverse_factor, int n, long id,
+                                bool diagonal) noexcept {
   factor_id_ = id;
   n_ = n;
   j0_ = &inverse_factor;
+  j0_diagonal_ = diagonal;
 }
 
 void DualActiveSet::set_factor(const Square& inverse_factor, int n, const Vector& f) noexcept {
   factor_id_ = ++next_factor_id_;
   n_ = n;
   j0_ = &inverse_factor;
-  f_ = f;
+  j0_diagonal_ = false;
+  f_ = &f;
 }
 
 double DualActiveSet::reduced_product(const Vector& g, const Vector& h) const noexcept {
@@ -201,6 +211,7 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
     // Choose a violated constraint: the warm ones first, then the most violated.
     int p = -1;
     bool from_warm = false;
+    double p_slack = 0.0;  // slack(p, u_) at the u_ where p was chosen
     while (warm_pos < num_warm && p < 0) {
       save_once_prefix_done();
       const int w = warm[warm_pos++];
@@ -208,8 +219,10 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
         if (set.is_equality(w)) {
           set.orient_equality(w, u_);
         }
-        if (set.slack(w, u_) < -set.tolerance(w)) {
+        const double s = set.slack(w, u_);
+        if (s < -set.tolerance(w)) {
           p = w;
+          p_slack = s;
           from_warm = true;
         }
       }
@@ -217,7 +230,7 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
     if (p < 0) {
       save_once_prefix_done();  // the warm list is used up (it may be all prefix)
       save_pending = false;     // past the prefix: what follows depends on the rows
-      p = set.most_violated(u_, is_active_);
+      p = set.most_violated(u_, is_active_, p_slack);
       if (p < 0) {
         return GiOutcome::kOptimal;
       }
@@ -227,26 +240,40 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
     }
     set.normal(p, np_.data());
     double lambda_p = 0.0;
+    bool u_moved = false;  // by a partial step: p's slack is then computed afresh
     for (;;) {
-      // d = J^T np, z = J2 d2, r = R^{-1} d1.
+      // d = J^T np, z = J2 d2, r = R^{-1} d1. A diagonal J (nothing active yet) gives the
+      // same sums without their zero terms.
       double d_norm2 = 0.0;
       for (int j = 0; j < n; ++j) {
         double s = 0.0;
-        for (int i = 0; i < n; ++i) {
-          s += J_(i, j) * np_[i];
+        if (j_diagonal_) {
+          s = J_(j, j) * np_[j];
+        } else {
+          for (int i = 0; i < n; ++i) {
+            s += J_(i, j) * np_[i];
+          }
         }
         d_[j] = s;
         d_norm2 += s * s;
       }
+      // d2 = d[q..n) as d masked to 0 before q: the loops below then run over all n columns
+      // (unrolled), and a masked term adds only a zero to its sum.
+      std::array<double, n> d2{};
       double tail2 = 0.0;
-      for (int j = q_; j < n; ++j) {
-        tail2 += d_[j] * d_[j];
+      for (int j = 0; j < n; ++j) {
+        d2[j] = j >= q_ ? d_[j] : 0.0;
+        tail2 += d2[j] * d2[j];
       }
       const bool dependent = tail2 <= kDependence * kDependence * d_norm2;
       for (int i = 0; i < n; ++i) {
         double s = 0.0;
-        for (int j = q_; j < n; ++j) {
-          s += J_(i, j) * d_[j];
+        if (j_diagonal_) {
+          s = J_(i, i) * d2[i];
+        } else {
+          for (int j = 0; j < n; ++j) {
+            s += J_(i, j) * d2[j];
+          }
         }
         z_[i] = dependent ? 0.0 : s;
       }
@@ -271,7 +298,7 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
         }
       }
       // Full step: onto the constraint.
-      const double slack = set.slack(p, u_);
+      const double slack = u_moved ? set.slack(p, u_) : p_slack;
       const double t2 = dependent ? kInf : -slack / tail2;
       if (t1 == kInf && t2 == kInf) {
         return GiOutcome::kInfeasible;
@@ -281,6 +308,7 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
         for (int i = 0; i < n; ++i) {
           u_[i] += t * z_[i];
         }
+        u_moved = true;
       }
       for (int j = 0; j < q_; ++j) {
         lambda_[static_cast<std::size_t>(j)] -= t * r_[j];
@@ -309,19 +337,33 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
 template <int N>
 void DualActiveSet::start_unconstrained() noexcept {
   constexpr int n = N;
-  // A fresh factor (rotations of earlier solves would accumulate rounding); only the n
-  // columns in use.
-  std::copy_n(j0_->data(), static_cast<std::size_t>(kMaxVariables * n), J_.data());
+  // A fresh factor (rotations of earlier solves would accumulate rounding); only the n x n
+  // block in use (rows n.. of J are never read), in an unrolled copy.
+  const Square& J0 = *j0_;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      J_(i, j) = J0(i, j);
+    }
+  }
+  j_diagonal_ = j0_diagonal_;
+  const Vector& f = *f_;
   // R needs no clearing: add_constraint writes all of column q (zeros below the diagonal).
   // Unconstrained minimiser u = -J J^T f.
+  u_.resize(n);
+  if (j_diagonal_) {
+    for (int i = 0; i < n; ++i) {
+      d_[i] = J_(i, i) * f[i];
+      u_[i] = -(J_(i, i) * d_[i]);
+    }
+    return;
+  }
   for (int i = 0; i < n; ++i) {
     double s = 0.0;
     for (int k = 0; k < n; ++k) {
-      s += J_(k, i) * f_[k];
+      s += J_(k, i) * f[k];
     }
     d_[i] = s;
   }
-  u_.resize(n);
   for (int i = 0; i < n; ++i) {
     double s = 0.0;
     for (int k = 0; k < n; ++k) {
@@ -370,11 +412,12 @@ bool DualActiveSet::restore_prefix(const ConstraintSet& set) noexcept {
   constexpr int n = N;
   const BoxPrefix& c = prefix_;
   const int q = c.q;
+  const Vector& f = *f_;
   std::array<double, n> g{};  // J^T f
   for (int j = 0; j < n; ++j) {
     double s = 0.0;
     for (int i = 0; i < n; ++i) {
-      s += c.J(i, j) * f_[i];
+      s += c.J(i, j) * f[i];
     }
     g[static_cast<std::size_t>(j)] = s;
   }
@@ -417,9 +460,19 @@ bool DualActiveSet::restore_prefix(const ConstraintSet& set) noexcept {
     u_[i] = s;
   }
   q_ = q;
-  // Only the columns in use: J's first n, R's first q (the rest is rewritten before use).
-  std::copy_n(c.J.data(), static_cast<std::size_t>(kMaxVariables * n), J_.data());
-  std::copy_n(c.R.data(), static_cast<std::size_t>(kMaxVariables * q), R_.data());
+  j_diagonal_ = false;
+  // Only the blocks in use: J's n x n, R's first q columns (the rest is rewritten before
+  // use), in unrolled copies.
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      J_(i, j) = c.J(i, j);
+    }
+    if (j < q) {
+      for (int i = 0; i < n; ++i) {
+        R_(i, j) = c.R(i, j);
+      }
+    }
+  }
   active_ = c.active;
   lambda_ = lambda;
   for (int j = 0; j < q_; ++j) {
@@ -443,6 +496,7 @@ void DualActiveSet::add_constraint(bool bound) noexcept {
   } else {
     rotate<N>();
   }
+  j_diagonal_ = false;
   for (int i = 0; i < n; ++i) {
     R_(i, q_) = i <= q_ ? d_[static_cast<std::size_t>(i)] : 0.0;
   }
@@ -455,31 +509,38 @@ void DualActiveSet::add_constraint(bool bound) noexcept {
 template <int N>
 void DualActiveSet::reflect() noexcept {
   constexpr int n = N;
+  // v = (0 before q, alpha - beta at q, d after q). The loops run over all n columns
+  // (unrolled, n is fixed): a masked entry adds +0 to a sum, and the columns before q are
+  // left exactly as they were (x - w * 0 = x). First v holds d after q only, for its norm.
+  std::array<double, n> v{};
   double tail = 0.0;
-  for (int j = q_ + 1; j < n; ++j) {
-    tail += d_[j] * d_[j];
+  for (int j = 0; j < n; ++j) {
+    v[j] = j > q_ ? d_[j] : 0.0;
+    tail += v[j] * v[j];
   }
   if (tail == 0.0) {
     return;
   }
   const double alpha = d_[q_];
   const double beta = -std::copysign(std::sqrt(alpha * alpha + tail), alpha);
-  // v is 0 in the columns before q: the loops run over all n columns (unrolled, n is fixed)
-  // and leave those columns exactly as they were (x - w * 0 = x).
-  std::array<double, n> v{};
   v[q_] = alpha - beta;
-  for (int j = q_ + 1; j < n; ++j) {
-    v[j] = d_[j];
-  }
   const double scale = 1.0 / (beta * (beta - alpha));
-  for (int i = 0; i < n; ++i) {
-    double w = 0.0;
-    for (int j = 0; j < n; ++j) {
-      w += J_(i, j) * v[j];
+  std::array<double, n> w{};  // J v
+  if (j_diagonal_) {
+    for (int i = 0; i < n; ++i) {
+      w[i] = J_(i, i) * v[i];
     }
-    w *= scale;
+  } else {
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        w[i] += J_(i, j) * v[j];
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const double wi = w[i] * scale;
     for (int j = 0; j < n; ++j) {
-      J_(i, j) -= w * v[j];
+      J_(i, j) -= wi * v[j];
     }
   }
   d_[q_] = beta;

@@ -25,8 +25,10 @@ class DualActiveSet {
   DualActiveSet(const DualActiveSet&) = delete;
   DualActiveSet& operator=(const DualActiveSet&) = delete;
 
-  /// Factors H (n x n, symmetric) and keeps f; false when a Cholesky pivot is not above
-  /// min_pivot_ratio times the largest diagonal entry (not positive definite).
+  /// Factors H (n x n, symmetric) and takes f; false when a Cholesky pivot is not above
+  /// min_pivot_ratio times the largest diagonal entry (not positive definite). Like a loaded
+  /// factor, f is read in place (each solve starts from it): it must stay unchanged until
+  /// the next call that takes an f.
   bool factor(const Matrix& H, const Vector& f, double min_pivot_ratio) noexcept;
   /// The factor in use (L^{-T} after factor()), and a way to put a saved one back (so that
   /// an unchanged H is never factored twice). A loaded or set factor is used in place, not
@@ -36,12 +38,15 @@ class DualActiveSet {
   /// Identifies the factorisation in use: every factor() call makes a new id, and a saved
   /// factor is put back with the id it had.
   [[nodiscard]] long factor_id() const noexcept { return factor_id_; }
-  void load_factor(const Square& inverse_factor, int n, long id) noexcept;
+  /// Whether the factor in use is diagonal (factor() of a diagonal H, as a controller's cost
+  /// usually is): the products with J then skip its zeros until a constraint is added.
+  [[nodiscard]] bool factor_diagonal() const noexcept { return j0_diagonal_; }
+  void load_factor(const Square& inverse_factor, int n, long id, bool diagonal) noexcept;
   /// Takes a factor made elsewhere (J^T H J = I for the H of the problem to solve, any J, not
   /// only L^{-T}) and f; it gets a new id.
   void set_factor(const Square& inverse_factor, int n, const Vector& f) noexcept;
   /// Replaces f, keeping the factorisation.
-  void set_linear(const Vector& f) noexcept { f_ = f; }
+  void set_linear(const Vector& f) noexcept { f_ = &f; }
 
   /// Runs the method from the unconstrained minimiser of the factored problem, first trying
   /// the constraints in warm[0..num_warm) (in order) when violated. When the leading warm
@@ -98,10 +103,12 @@ class DualActiveSet {
   Square L_ = Square::Zero();
   Square J0_ = Square::Zero();  // L^{-T} as factored
   const Square* j0_ = &J0_;     // the factor in use: J0_ or the caller's
+  bool j0_diagonal_ = false;    // *j0_ is diagonal
   Square J_ = Square::Zero();
+  bool j_diagonal_ = false;  // J_ is still the diagonal *j0_ (no constraint added yet)
   Square R_ = Square::Zero();
   Vector u_;
-  Vector f_;
+  const Vector* f_ = nullptr;               // the caller's f, in place
   std::array<double, kMaxVariables> np_{};  // normal of the constraint being added
   std::array<double, kMaxVariables> d_{};   // J^T np
   std::array<double, kMaxVariables> z_{};   // primal step direction

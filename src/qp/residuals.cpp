@@ -96,9 +96,10 @@ double primal_residual_n(const Problem& problem, const std::array<double, N>& u,
 
 template <int N>
 void compute_objective_and_residuals_n(const Problem& problem, Result& result,
-                                       const Eigen::VectorXd& inv_norm, const double* row_violation,
+                                       const Eigen::VectorXd& inv_norm, const KnownAtAnswer& known,
                                        bool certificate) noexcept {
   constexpr int n = N;
+  const double* row_violation = known.row_violation;
   const int m = problem.num_rows();
   std::array<double, n> u{};
   for (int v = 0; v < n; ++v) {
@@ -108,10 +109,16 @@ void compute_objective_and_residuals_n(const Problem& problem, Result& result,
   // stride is the compile-time n.
   std::array<double, n> hu{};
   const double* h = problem.H.data();
-  for (int w = 0; w < n; ++w) {
-    const double uw = u[static_cast<std::size_t>(w)];
+  if (known.diagonal_h) {
     for (int v = 0; v < n; ++v) {
-      hu[static_cast<std::size_t>(v)] += h[v + w * n] * uw;
+      hu[static_cast<std::size_t>(v)] = h[v + v * n] * u[static_cast<std::size_t>(v)];
+    }
+  } else {
+    for (int w = 0; w < n; ++w) {
+      const double uw = u[static_cast<std::size_t>(w)];
+      for (int v = 0; v < n; ++v) {
+        hu[static_cast<std::size_t>(v)] += h[v + w * n] * uw;
+      }
     }
   }
   double objective = 0.0;
@@ -251,11 +258,10 @@ void compute_objective_and_residuals_n(const Problem& problem, Result& result,
 }  // namespace
 
 void compute_objective_and_residuals(const Problem& problem, Result& result,
-                                     const Eigen::VectorXd& inv_norm, const double* row_violation,
+                                     const Eigen::VectorXd& inv_norm, const KnownAtAnswer& known,
                                      bool certificate) noexcept {
   with_size(problem.num_variables(), [&](auto size) {
-    compute_objective_and_residuals_n<size()>(problem, result, inv_norm, row_violation,
-                                              certificate);
+    compute_objective_and_residuals_n<size()>(problem, result, inv_norm, known, certificate);
   });
 }
 

@@ -133,12 +133,14 @@ struct Solver::Workspace {
   internal::DualActiveSet gi;
   const Problem* problem = nullptr;
   int n = 0;
-  Matrix H;                   // symmetrised problem H
-  Matrix h_given;             // the problem H that H and h_factor were made from
-  internal::Square h_factor;  // L^{-T} for H = L L^T
-  long h_factor_id = -1;      // its DualActiveSet::factor_id()
-  double max_h = 0.0;         // max |H_ij|
-  bool h_valid = false;       // h_given passed validation and factored
+  Matrix H;                        // symmetrised problem H
+  Matrix h_given;                  // the problem H that H and h_factor were made from
+  internal::Square h_factor;       // L^{-T} for H = L L^T
+  long h_factor_id = -1;           // its DualActiveSet::factor_id()
+  bool h_factor_diagonal = false;  // and factor_diagonal()
+  bool h_diagonal = false;         // h_given has exact zeros off the diagonal
+  double max_h = 0.0;              // max |H_ij|
+  bool h_valid = false;            // h_given passed validation and factored
   Matrix H_mu;
   Vector f_mu;
   Vector residual;
@@ -220,17 +222,23 @@ bool Solver::Workspace::valid(const Problem& p, const Result& result) noexcept {
     }
     h_factor = gi.factor_matrix();
     h_factor_id = gi.factor_id();
+    h_factor_diagonal = gi.factor_diagonal();
     h_given = p.H;
+    h_diagonal = true;
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        h_diagonal = h_diagonal && (i == j || p.H(i, j) == 0.0);
+      }
+    }
     h_valid = true;
     gi_holds_h = true;
   }
-  use_h_factor();
-  return true;
+  return true;  // evaluate() puts H's factor and f into gi
 }
 
 void Solver::Workspace::use_h_factor() noexcept {
   if (!gi_holds_h) {
-    gi.load_factor(h_factor, n, h_factor_id);
+    gi.load_factor(h_factor, n, h_factor_id, h_factor_diagonal);
     gi_holds_h = true;
   }
   gi.set_linear(problem->f);
@@ -242,7 +250,6 @@ bool Solver::Workspace::prepare_cones() noexcept {
   for (int k = 0; k < problem->num_cones(); ++k) {
     const auto ks = static_cast<std::size_t>(k);
     const Cone& cone = problem->cones[ks];
-    gradient[ks].setZero(n);
     if (cone.d == 0.0) {
       continue;  // equalities, in the constraint set
     }
@@ -266,19 +273,33 @@ double Solver::Workspace::cone_gap(int k) noexcept {
   const Cone& cone = problem->cones[ks];
   const int rows = static_cast<int>(cone.C.rows());
   residual.resize(rows);
-  // Raw column-major C (stride: its rows) and n fixed: called at every evaluation.
+  // Raw column-major C (stride: its rows) with n and, for the two-row cone of a planar speed
+  // cap, the rows fixed: called at every evaluation.
   const double* C = cone.C.data();
+  const double* c = cone.c.data();
   const double* u = gi.u().data();
+  double* r = residual.data();
   const double sum = internal::with_size(n, [&](auto size) {
     constexpr int nn = size();
+    if (rows == 2) {
+      double r0 = c[0];
+      double r1 = c[1];
+      for (int v = 0; v < nn; ++v) {
+        r0 += C[2 * v] * u[v];
+        r1 += C[2 * v + 1] * u[v];
+      }
+      r[0] = r0;
+      r[1] = r1;
+      return r0 * r0 + r1 * r1;
+    }
     double squares = 0.0;
     for (int j = 0; j < rows; ++j) {
-      double r = cone.c[j];
+      double rj = c[j];
       for (int v = 0; v < nn; ++v) {
-        r += C[j + v * rows] * u[v];
+        rj += C[j + v * rows] * u[v];
       }
-      residual[j] = r;
-      squares += r * r;
+      r[j] = rj;
+      squares += rj * rj;
     }
     return squares;
   });
@@ -290,6 +311,7 @@ void Solver::Workspace::cone_gradient(int k) noexcept {
   const Cone& cone = problem->cones[static_cast<std::size_t>(k)];
   const int rows = static_cast<int>(cone.C.rows());
   Vector& g = gradient[static_cast<std::size_t>(k)];
+  g.resize(n);
   for (int v = 0; v < n; ++v) {
     double s = 0.0;
     for (int j = 0; j < rows; ++j) {
@@ -574,16 +596,22 @@ GiOutcome Solver::Workspace::solve_qp(double shift, bool rows) noexcept {
 
 void Solver::Workspace::fill_point(Result& result, Status status, const Vector& u) noexcept {
   set_point(result, status, u);
-  internal::compute_objective_and_residuals(*problem, result, set.inv_norms(), nullptr,
-                                            settings.certificate);
+  internal::compute_objective_and_residuals(*problem, result, set.inv_norms(),
+                                            {.diagonal_h = h_diagonal}, settings.certificate);
 }
 
 void Solver::Workspace::set_point(Result& result, Status status, const Vector& u) noexcept {
   result.status = status;
-  result.u = u;
+  // Plain loops, not Eigen's assignments: for a handful of entries their set-up costs more
+  // than the copy (callgrind, docs/performance.md).
+  result.u.resize(n);
+  result.bound_multipliers.resize(n);
+  for (int j = 0; j < n; ++j) {
+    result.u[j] = u[j];
+    result.bound_multipliers[j] = 0.0;
+  }
   result.iterations = iterations;
-  result.row_multipliers.head(problem->num_rows()).setZero();
-  result.bound_multipliers.setZero(n);
+  std::fill_n(result.row_multipliers.data(), problem->num_rows(), 0.0);
   result.cone_multipliers.fill(0.0);
   for (int k = 0; k < kMaxCones; ++k) {
     const auto ks = static_cast<std::size_t>(k);
@@ -639,11 +667,12 @@ void Solver::Workspace::fill(Result& result, Status status, double relaxation) n
   // computed above.
   if (set.scanned_at(result.u)) {
     const double row_violation = set.scanned_row_violation();
-    internal::compute_objective_and_residuals(*problem, result, set.known_inv_norms(),
-                                              &row_violation, settings.certificate);
+    internal::compute_objective_and_residuals(
+        *problem, result, set.known_inv_norms(),
+        {.row_violation = &row_violation, .diagonal_h = h_diagonal}, settings.certificate);
   } else {
-    internal::compute_objective_and_residuals(*problem, result, set.inv_norms(), nullptr,
-                                              settings.certificate);
+    internal::compute_objective_and_residuals(*problem, result, set.inv_norms(),
+                                              {.diagonal_h = h_diagonal}, settings.certificate);
   }
 }
 

@@ -242,20 +242,11 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
     double lambda_p = 0.0;
     bool u_moved = false;  // by a partial step: p's slack is then computed afresh
     for (;;) {
-      // d = J^T np, z = J2 d2, r = R^{-1} d1. A diagonal J (nothing active yet) gives the
-      // same sums without their zero terms.
+      // d = J^T np, z = J2 d2, r = R^{-1} d1.
+      times_jt<N>(np_.data(), d_.data());
       double d_norm2 = 0.0;
       for (int j = 0; j < n; ++j) {
-        double s = 0.0;
-        if (j_diagonal_) {
-          s = J_(j, j) * np_[j];
-        } else {
-          for (int i = 0; i < n; ++i) {
-            s += J_(i, j) * np_[i];
-          }
-        }
-        d_[j] = s;
-        d_norm2 += s * s;
+        d_norm2 += d_[j] * d_[j];
       }
       // d2 = d[q..n) as d masked to 0 before q: the loops below then run over all n columns
       // (unrolled), and a masked term adds only a zero to its sum.
@@ -266,16 +257,9 @@ GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_wa
         tail2 += d2[j] * d2[j];
       }
       const bool dependent = tail2 <= kDependence * kDependence * d_norm2;
-      for (int i = 0; i < n; ++i) {
-        double s = 0.0;
-        if (j_diagonal_) {
-          s = J_(i, i) * d2[i];
-        } else {
-          for (int j = 0; j < n; ++j) {
-            s += J_(i, j) * d2[j];
-          }
-        }
-        z_[i] = dependent ? 0.0 : s;
+      times_j<N>(d2.data(), z_.data());
+      if (dependent) {
+        z_.fill(0.0);
       }
       for (int j = q_ - 1; j >= 0; --j) {
         double s = d_[j];
@@ -349,27 +333,46 @@ void DualActiveSet::start_unconstrained() noexcept {
   const Vector& f = *f_;
   // R needs no clearing: add_constraint writes all of column q (zeros below the diagonal).
   // Unconstrained minimiser u = -J J^T f.
+  times_jt<N>(f.data(), d_.data());
+  std::array<double, n> jd{};
+  times_j<N>(d_.data(), jd.data());
   u_.resize(n);
-  if (j_diagonal_) {
-    for (int i = 0; i < n; ++i) {
-      d_[i] = J_(i, i) * f[i];
-      u_[i] = -(J_(i, i) * d_[i]);
-    }
-    return;
+  for (int i = 0; i < n; ++i) {
+    u_[i] = -jd[i];
   }
+}
+
+// While J is still the diagonal factor of a diagonal H, the products skip its exact zeros:
+// the same sums, but for the sign of a zero.
+template <int N>
+void DualActiveSet::times_jt(const double* x, double* out) const noexcept {
+  constexpr int n = N;
+  for (int j = 0; j < n; ++j) {
+    double s = 0.0;
+    if (j_diagonal_) {
+      s = J_(j, j) * x[j];
+    } else {
+      for (int i = 0; i < n; ++i) {
+        s += J_(i, j) * x[i];
+      }
+    }
+    out[j] = s;
+  }
+}
+
+template <int N>
+void DualActiveSet::times_j(const double* x, double* out) const noexcept {
+  constexpr int n = N;
   for (int i = 0; i < n; ++i) {
     double s = 0.0;
-    for (int k = 0; k < n; ++k) {
-      s += J_(k, i) * f[k];
+    if (j_diagonal_) {
+      s = J_(i, i) * x[i];
+    } else {
+      for (int j = 0; j < n; ++j) {
+        s += J_(i, j) * x[j];
+      }
     }
-    d_[i] = s;
-  }
-  for (int i = 0; i < n; ++i) {
-    double s = 0.0;
-    for (int k = 0; k < n; ++k) {
-      s -= J_(i, k) * d_[k];
-    }
-    u_[i] = s;
+    out[i] = s;
   }
 }
 
@@ -526,17 +529,7 @@ void DualActiveSet::reflect() noexcept {
   v[q_] = alpha - beta;
   const double scale = 1.0 / (beta * (beta - alpha));
   std::array<double, n> w{};  // J v
-  if (j_diagonal_) {
-    for (int i = 0; i < n; ++i) {
-      w[i] = J_(i, i) * v[i];
-    }
-  } else {
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        w[i] += J_(i, j) * v[j];
-      }
-    }
-  }
+  times_j<N>(v.data(), w.data());
   for (int i = 0; i < n; ++i) {
     const double wi = w[i] * scale;
     for (int j = 0; j < n; ++j) {

@@ -87,6 +87,11 @@ class DualActiveSet {
   void drop_constraint(int k) noexcept;
   template <int N>
   void start_unconstrained() noexcept;
+  // out = J^T x and out = J x on the n x n block in use.
+  template <int N>
+  void times_jt(const double* x, double* out) const noexcept;
+  template <int N>
+  void times_j(const double* x, double* out) const noexcept;
   template <int N>
   void reduced_gram_n(const ConeMatrix& C, ConeModel::Gram& M) const noexcept;
   [[nodiscard]] bool prefix_matches(const ConstraintSet& set, const int* warm,

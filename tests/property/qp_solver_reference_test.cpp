@@ -2,6 +2,7 @@
 // KKT conditions of every solve checked independently from the returned multipliers.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -23,6 +24,7 @@ struct Tally {
   int cone_active = 0;
   int hard_empty = 0;
   int far_away = 0;
+  int touching = 0;
   int failures = 0;
 };
 
@@ -57,6 +59,77 @@ double primal_residual_by_definition(const Problem& problem, const Vector& u) {
   return worst;
 }
 
+// A "solved" answer where the reference finds the rows infeasible is still right when the
+// rows only touch: relaxed by the accuracy bar they are feasible, the answer violates them by
+// no more than that bar (its KKT certificate is checked by the caller), and no point of the
+// relaxed set is better than it. Which side of the bar a touching point falls on depends on
+// rounding, so it differs between compilers (clang 14 gives two on the suite's seed).
+bool touches(const Problem& problem, const Result& result) {
+  const auto loose = testing::reference_solve(testing::relaxed(problem, kKkt));
+  if (!loose.feasible || result.primal_residual > kKkt) {
+    return false;
+  }
+  const double scale = 1.0 + std::abs(loose.objective) + std::abs(loose.u.dot(problem.f));
+  return result.objective >= loose.objective - 1e-8 * scale;
+}
+
+// How far below our objective a point v may lie when it violates the constraints a little:
+// the Lagrangian with our multipliers is convex and least at our KKT point, so
+// f(v) >= f(u) - sum_i lambda_i (b_i - a_i v)_+ - (the same for bounds and cones). The
+// reference accepts points that violate rows by its feasibility tolerance; where our
+// multipliers are large (nearly dependent active rows), that tolerance alone buys it this
+// much objective, and its point moves by up to sqrt(2 allowance / lambda_min(H)).
+double lagrangian_allowance(const Problem& problem, const Result& result,
+                            const Eigen::VectorXd& v) {
+  double allowance = 0.0;
+  for (int i = 0; i < problem.num_rows(); ++i) {
+    const double violation = problem.b[i] - (problem.A.row(i) * v).value();
+    allowance += std::max(0.0, result.row_multipliers[i]) * std::max(0.0, violation);
+  }
+  for (int j = 0; j < problem.num_variables(); ++j) {
+    const double z = result.bound_multipliers[j];
+    allowance += z > 0.0 ? z * std::max(0.0, problem.lower[j] - v[j])
+                         : -z * std::max(0.0, v[j] - problem.upper[j]);
+  }
+  for (int k = 0; k < problem.num_cones(); ++k) {
+    const Cone& cone = problem.cones[static_cast<std::size_t>(k)];
+    const double violation = (cone.C * v + cone.c).norm() - cone.d;
+    allowance += result.cone_multipliers[static_cast<std::size_t>(k)] * std::max(0.0, violation);
+  }
+  return allowance;
+}
+
+// Our objective against the reference's point v with objective f_v: no lower than f_v, and
+// no higher than f_v plus the allowance of v's own violations, both up to `tolerance`.
+bool objective_agrees(const Problem& problem, const Result& result, double f_v,
+                      const Eigen::VectorXd& v, double tolerance, int index) {
+  const double allowance = lagrangian_allowance(problem, result, v);
+  const double below = f_v - result.objective;
+  const double above = result.objective - f_v - allowance;
+  EXPECT_LE(below, tolerance) << "problem " << index << ": objective below the reference's";
+  EXPECT_LE(above, tolerance) << "problem " << index << ": objective above the reference's " << f_v
+                              << " by more than its allowance " << allowance;
+  return below <= tolerance && above <= tolerance;
+}
+
+// Our optimum against the reference's: the objective as above, and the point within the
+// distance that the reference's allowance permits.
+bool agrees_with_reference(const Problem& problem, const Result& result,
+                           const testing::ReferenceSolution& ref, int index) {
+  // Objective values are compared relative to the size of its terms: nearly dependent rows
+  // make u, the multipliers and the terms large, and both solvers round.
+  const double scale = 1.0 + std::abs(ref.objective) + std::abs(ref.u.dot(problem.f));
+  const bool objective_ok =
+      objective_agrees(problem, result, ref.objective, ref.u, 1e-8 * scale, index);
+  const Eigen::MatrixXd H = problem.H;
+  const double curvature = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues()[0];
+  const double allowance = lagrangian_allowance(problem, result, ref.u);
+  const double distance = (Eigen::VectorXd(result.u) - ref.u).norm();
+  const double reach = 1e-6 * (1.0 + ref.u.norm()) + std::sqrt(2.0 * allowance / curvature);
+  EXPECT_LE(distance, reach) << "problem " << index;
+  return objective_ok && distance <= reach;
+}
+
 void check_one(const Problem& problem, Solver& solver, Result& result, int index, Tally& tally,
                bool check_least_violation) {
   const Status status = solver.solve(problem, result);
@@ -84,18 +157,24 @@ void check_one(const Problem& problem, Solver& solver, Result& result, int index
   EXPECT_NEAR(result.primal_residual, primal, 1e-12 * (1.0 + std::abs(primal)))
       << "problem " << index;
   bool ok = report.ok(kKkt) && status != Status::kIterationLimit && status != Status::kInvalidInput;
+  if (ok && status == Status::kSolved && !ref.feasible) {
+    if (touches(problem, result)) {
+      ++tally.touching;
+      return;
+    }
+    if (Eigen::VectorXd(result.u).cwiseAbs().maxCoeff() > kFarAway) {
+      // Ours is certified by the KKT check above; the reference does not find optima this
+      // far outside the data's scale (other seeds have a few, with |u| from 3e3 to 3e4).
+      ++tally.far_away;
+      return;
+    }
+  }
   ok = ok && (status == Status::kSolved) == ref.feasible;
   EXPECT_TRUE(ok) << "problem " << index << ": status " << to_string(status) << ", reference "
                   << (ref.feasible ? "feasible" : "infeasible") << ", KKT " << report.describe();
   if (status == Status::kSolved && ref.feasible) {
     ++tally.solved;
-    // Objective values are compared relative to the size of its terms: nearly dependent
-    // rows make u, the multipliers and the terms large, and both solvers round.
-    const double scale = 1.0 + std::abs(ref.objective) + std::abs(ref.u.dot(problem.f));
-    EXPECT_NEAR(result.objective, ref.objective, 1e-8 * scale) << "problem " << index;
-    EXPECT_LE((Eigen::VectorXd(result.u) - ref.u).norm(), 1e-6 * (1.0 + ref.u.norm()))
-        << "problem " << index;
-    ok = ok && std::abs(result.objective - ref.objective) <= 1e-8 * scale;
+    ok = agrees_with_reference(problem, result, ref, index) && ok;
     for (int k = 0; k < problem.num_cones(); ++k) {
       if (result.cone_multipliers[static_cast<std::size_t>(k)] > 0.0) {
         ++tally.cone_active;
@@ -119,8 +198,9 @@ void check_one(const Problem& problem, Solver& solver, Result& result, int index
       const auto at_t = testing::reference_solve(testing::relaxed(rows, t));
       EXPECT_TRUE(at_t.feasible) << "problem " << index;
       if (at_t.feasible) {
-        EXPECT_NEAR(result.objective, at_t.objective, 1e-7 * (1.0 + std::abs(at_t.objective)))
-            << "problem " << index;
+        // our multipliers are those of the problem relaxed by t
+        objective_agrees(testing::relaxed(rows, t), result, at_t.objective, at_t.u,
+                         1e-7 * (1.0 + std::abs(at_t.objective)), index);
       }
     }
   }
@@ -130,7 +210,7 @@ void check_one(const Problem& problem, Solver& solver, Result& result, int index
 }
 
 TEST(QpSolverReference, RandomSmallProblems) {
-  std::mt19937 rng(20240611);
+  std::mt19937 rng(cbfstl::test::campaign_seed(20240611));
   testing::RandomProblemOptions options;
   Solver solver(testing::random_capacity(options));
   Result result(testing::random_capacity(options));
@@ -146,8 +226,12 @@ TEST(QpSolverReference, RandomSmallProblems) {
   EXPECT_GT(tally.infeasible, kProblems / 50);
   EXPECT_GT(tally.cone_active, kProblems / 20);
   EXPECT_LT(tally.far_away, kProblems / 1000);
-  std::printf("solved %d, infeasible %d, cone active %d, box and cones empty %d, far %d\n",
-              tally.solved, tally.infeasible, tally.cone_active, tally.hard_empty, tally.far_away);
+  EXPECT_LE(tally.touching, kProblems / 10000);
+  std::printf(
+      "solved %d, infeasible %d, cone active %d, box and cones empty %d, far %d, "
+      "touching %d\n",
+      tally.solved, tally.infeasible, tally.cone_active, tally.hard_empty, tally.far_away,
+      tally.touching);
 }
 
 }  // namespace

@@ -16,4 +16,10 @@ inline int scaled_count(int full, int minimum = 100) {
   return std::max(std::min(minimum, full), static_cast<int>(full * scale));
 }
 
+/// `seed`, or CBFSTL_TEST_SEED when it is set: to run a campaign on other seeds by hand.
+inline unsigned campaign_seed(unsigned seed) {
+  const char* text = std::getenv("CBFSTL_TEST_SEED");
+  return text != nullptr ? static_cast<unsigned>(std::strtoul(text, nullptr, 10)) : seed;
+}
+
 }  // namespace cbfstl::test

@@ -59,6 +59,12 @@ double primal_residual_by_definition(const Problem& problem, const Vector& u) {
   return worst;
 }
 
+// Objective values are compared relative to the size of their terms: nearly dependent rows
+// make u, the multipliers and the terms large, and both solvers round.
+double objective_scale(const Problem& problem, const testing::ReferenceSolution& ref) {
+  return 1.0 + std::abs(ref.objective) + std::abs(ref.u.dot(problem.f));
+}
+
 // A "solved" answer where the reference finds the rows infeasible is still right when the
 // rows only touch: relaxed by the accuracy bar they are feasible, the answer violates them by
 // no more than that bar (its KKT certificate is checked by the caller), and no point of the
@@ -69,8 +75,7 @@ bool touches(const Problem& problem, const Result& result) {
   if (!loose.feasible || result.primal_residual > kKkt) {
     return false;
   }
-  const double scale = 1.0 + std::abs(loose.objective) + std::abs(loose.u.dot(problem.f));
-  return result.objective >= loose.objective - 1e-8 * scale;
+  return result.objective >= loose.objective - 1e-8 * objective_scale(problem, loose);
 }
 
 // How far below our objective a point v may lie when it violates the constraints a little:
@@ -99,11 +104,10 @@ double lagrangian_allowance(const Problem& problem, const Result& result,
   return allowance;
 }
 
-// Our objective against the reference's point v with objective f_v: no lower than f_v, and
-// no higher than f_v plus the allowance of v's own violations, both up to `tolerance`.
-bool objective_agrees(const Problem& problem, const Result& result, double f_v,
-                      const Eigen::VectorXd& v, double tolerance, int index) {
-  const double allowance = lagrangian_allowance(problem, result, v);
+// Our objective against the reference's f_v: no lower than f_v, and no higher than f_v plus
+// the allowance of the reference point's own violations, both up to `tolerance`.
+bool objective_agrees(const Result& result, double f_v, double allowance, double tolerance,
+                      int index) {
   const double below = f_v - result.objective;
   const double above = result.objective - f_v - allowance;
   EXPECT_LE(below, tolerance) << "problem " << index << ": objective below the reference's";
@@ -116,14 +120,11 @@ bool objective_agrees(const Problem& problem, const Result& result, double f_v,
 // distance that the reference's allowance permits.
 bool agrees_with_reference(const Problem& problem, const Result& result,
                            const testing::ReferenceSolution& ref, int index) {
-  // Objective values are compared relative to the size of its terms: nearly dependent rows
-  // make u, the multipliers and the terms large, and both solvers round.
-  const double scale = 1.0 + std::abs(ref.objective) + std::abs(ref.u.dot(problem.f));
-  const bool objective_ok =
-      objective_agrees(problem, result, ref.objective, ref.u, 1e-8 * scale, index);
+  const double allowance = lagrangian_allowance(problem, result, ref.u);
+  const bool objective_ok = objective_agrees(result, ref.objective, allowance,
+                                             1e-8 * objective_scale(problem, ref), index);
   const Eigen::MatrixXd H = problem.H;
   const double curvature = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues()[0];
-  const double allowance = lagrangian_allowance(problem, result, ref.u);
   const double distance = (Eigen::VectorXd(result.u) - ref.u).norm();
   const double reach = 1e-6 * (1.0 + ref.u.norm()) + std::sqrt(2.0 * allowance / curvature);
   EXPECT_LE(distance, reach) << "problem " << index;
@@ -195,12 +196,13 @@ void check_one(const Problem& problem, Solver& solver, Result& result, int index
         EXPECT_FALSE(testing::reference_solve(testing::relaxed(rows, t - delta)).feasible)
             << "problem " << index << ": violation " << t << " is not the least";
       }
-      const auto at_t = testing::reference_solve(testing::relaxed(rows, t));
+      const Problem rows_at_t = testing::relaxed(rows, t);  // our multipliers are its
+      const auto at_t = testing::reference_solve(rows_at_t);
       EXPECT_TRUE(at_t.feasible) << "problem " << index;
       if (at_t.feasible) {
-        // our multipliers are those of the problem relaxed by t
-        objective_agrees(testing::relaxed(rows, t), result, at_t.objective, at_t.u,
-                         1e-7 * (1.0 + std::abs(at_t.objective)), index);
+        const double allowance = lagrangian_allowance(rows_at_t, result, at_t.u);
+        objective_agrees(result, at_t.objective, allowance, 1e-7 * (1.0 + std::abs(at_t.objective)),
+                         index);
       }
     }
   }

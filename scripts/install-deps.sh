@@ -10,6 +10,8 @@ packages=(
   libcairo2-dev pkg-config ffmpeg fonts-dejavu-core
   chromium
   python3 bc  # the shell tests check JSON and timings with them
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-scipy python3-matplotlib
+  python3-pandas python3-setuptools python3-pip python3-venv  # python/ (docs/python.md)
   slurm-wlm munge  # tests/integration/batch_slurm.test.sh starts a one-node Slurm
 )
 

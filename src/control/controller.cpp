@@ -13,6 +13,10 @@ namespace {
 /// A slack below this counts as zero: the row was met without relaxation.
 constexpr double kSlackTolerance = 1e-9;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// The fallback's people slack [m^2 of barrier]: exact-penalty weights far above every other
+/// slack's, so the people rows give way only as far as the conflict forces them.
+constexpr double kPeopleSlackLinearWeight = 1e7;
+constexpr double kPeopleSlackQuadraticWeight = 1e5;
 
 bool finite2(const Eigen::Vector2d& v) noexcept {
   return std::isfinite(v.x()) && std::isfinite(v.y());
@@ -31,8 +35,9 @@ struct RowWriter {
   double arc_dip_rate;  // > 0 only for hard rows
   double inner_margin;  // rows keep h >= inner_margin: hdot >= -gain (h - inner_margin)
   int slack_column;     // < 0 for hard rows
-  int stl_slack_column;
-  int fov_slack_column;
+  int relaxable_rows;   // rows [0, relaxable_rows) get slack_column, the rest are hard
+  int first_slack_column;
+  int num_variables;
 
   /// Writes one row per sample into a (row-major, `stride` apart) and b.
   template <int M>
@@ -57,14 +62,9 @@ struct RowWriter {
         const auto& gi = gt[static_cast<std::size_t>(i)];
         a[i] = d0 * gi[0] + d1 * gi[1] + d2 * gi[2];
       }
-      a[stl_slack_column] = 0.0;
-      a[fov_slack_column] = 0.0;
-      double margin = 0.0;
-      if (slack_column >= 0) {
-        a[slack_column] = 1.0;
-      } else if (arc_dip_rate > 0.0) {
-        margin = arc_dip_rate * std::sqrt(d0 * d0 + d1 * d1);
-      }
+      for (int c = first_slack_column; c < num_variables; ++c) a[c] = 0.0;
+      if (slack_column >= 0 && k < relaxable_rows) a[slack_column] = 1.0;
+      const double margin = arc_dip_rate > 0.0 ? arc_dip_rate * std::sqrt(d0 * d0 + d1 * d1) : 0.0;
       b[k] = -gain * (s.h - inner_margin) - (d0 * f0 + d1 * f1 + d2 * f2) - s.dh_dt + margin;
       a += stride;
       ++k;
@@ -72,9 +72,9 @@ struct RowWriter {
   }
 };
 
-int max_term_rows(const cbf::ObstacleTerm& obstacles, const cbf::PeopleTerm& people,
-                  const cbf::FieldOfViewTerm& fov, const cbf::StlBarrierTerm& stl) {
-  return std::max({obstacles.max_rows(), people.max_rows(), fov.max_rows(), stl.max_rows()});
+qp::SolverSettings with_least_violation(qp::SolverSettings settings, bool least_violation) {
+  settings.least_violation = least_violation;
+  return settings;
 }
 
 }  // namespace
@@ -85,19 +85,24 @@ Controller::Controller(const model::RobotModel& model, cbf::StaticObstacles obst
       settings_((settings.validate(), settings)),
       obstacle_term_(std::move(obstacles), settings.obstacles),
       people_term_(settings.people),
+      anticipation_term_(settings.anticipation, settings.people),
       fov_term_(settings.fov),
       num_inputs_(model.num_inputs()),
       stl_slack_column_(num_inputs_),
       fov_slack_column_(num_inputs_ + 1),
+      people_slack_column_(num_inputs_ + 2),
       reachable_speed_(std::min(settings.max_speed, model::max_planar_speed(model))),
-      problem_(qp::Capacity{num_inputs_ + 2,
+      problem_(qp::Capacity{num_inputs_ + 3,
                             obstacle_term_.max_rows() + people_term_.max_rows() +
-                                fov_term_.max_rows() + stl_term_.max_rows(),
+                                anticipation_term_.max_rows() + fov_term_.max_rows() +
+                                stl_term_.max_rows() + 1,  // + the fallback's no-closing row
                             1}),
       qp_result_(problem_.capacity()),
-      solver_(problem_.capacity(), settings.solver) {
-  samples_.resize(
-      static_cast<std::size_t>(max_term_rows(obstacle_term_, people_term_, fov_term_, stl_term_)));
+      solver_(problem_.capacity(), with_least_violation(settings.solver, false)),
+      fallback_solver_(problem_.capacity(), with_least_violation(settings.solver, true)) {
+  samples_.resize(static_cast<std::size_t>(
+      std::max({obstacle_term_.max_rows(), people_term_.max_rows(), anticipation_term_.max_rows(),
+                fov_term_.max_rows(), stl_term_.max_rows()})));
   people_buffer_.resize(static_cast<std::size_t>(settings.people.max_people));
   people_order_.resize(static_cast<std::size_t>(settings.people.max_people));
   g_.resize(model::kStateSize, num_inputs_);
@@ -108,6 +113,10 @@ Controller::Controller(const model::RobotModel& model, cbf::StaticObstacles obst
 
 void Controller::set_stl_barrier(cbf::BarrierProvider* provider) noexcept {
   stl_term_.set_provider(provider);
+}
+
+void Controller::set_people_predictor(const cbf::PeoplePredictor* predictor) noexcept {
+  anticipation_term_.set_predictor(predictor);
 }
 
 bool Controller::validate_observation(const Observation& obs) const noexcept {
@@ -153,14 +162,15 @@ std::span<const cbf::Person> Controller::nearest_people(const Observation& obs,
   return {people_buffer_.data(), capacity};
 }
 
-void Controller::build_cost(const Observation& obs) noexcept {
+void Controller::build_cost(const Observation& obs, bool fallback) noexcept {
   const int n = problem_.num_variables();
   problem_.H.setZero(n, n);
   problem_.f.setZero(n);
-  // u^T Q u = 1/2 u^T (2Q) u; tracking adds w ||u - u_nom||^2.
-  const bool track = obs.nominal.has_value() && settings_.nominal_weight > 0.0;
+  // u^T Q u = 1/2 u^T (2Q) u; tracking adds w ||u - u_nom||^2. The fallback prefers stopping:
+  // neither the nominal nor the previous command pulls it.
+  const bool track = !fallback && obs.nominal.has_value() && settings_.nominal_weight > 0.0;
   // The first step after construction or reset() has no previous command to stay close to.
-  const double smoothing = has_previous_input_ ? settings_.smoothing_weight : 0.0;
+  const double smoothing = !fallback && has_previous_input_ ? settings_.smoothing_weight : 0.0;
   const double input_curvature =
       2.0 * (settings_.input_weight + (track ? settings_.nominal_weight : 0.0) + smoothing);
   for (int i = 0; i < num_inputs_; ++i) problem_.H(i, i) = input_curvature;
@@ -170,6 +180,26 @@ void Controller::build_cost(const Observation& obs) noexcept {
   problem_.H(fov_slack_column_, fov_slack_column_) = 2.0 * settings_.fov_slack_quadratic_weight;
   problem_.f(stl_slack_column_) = settings_.stl_slack_linear_weight;
   problem_.f(fov_slack_column_) = settings_.fov_slack_linear_weight;
+  problem_.H(people_slack_column_, people_slack_column_) =
+      2.0 * (fallback ? kPeopleSlackQuadraticWeight : settings_.anticipation_slack_quadratic_weight);
+  problem_.f(people_slack_column_) =
+      fallback ? kPeopleSlackLinearWeight : settings_.anticipation_slack_linear_weight;
+}
+
+void Controller::build_bounds() noexcept {
+  problem_.clear_constraints();
+  // The model's wheel box, read at construction (models are immutable).
+  problem_.lower.head(num_inputs_) = input_lower_;
+  problem_.upper.head(num_inputs_) = input_upper_;
+  // A slack column is pinned to 0 until its term writes a row.
+  for (int column : {stl_slack_column_, fov_slack_column_, people_slack_column_}) {
+    problem_.lower(column) = 0.0;
+    problem_.upper(column) = 0.0;
+  }
+  cbf::write_speed_cap(g_, settings_.max_speed, problem_.num_variables(), problem_.cones[0]);
+  problem_.set_num_cones(1);
+  num_row_terms_ = 0;
+  row_start_[0] = 0;
 }
 
 double Controller::max_yaw_rate() const noexcept {
@@ -183,7 +213,8 @@ double Controller::max_yaw_rate() const noexcept {
 
 void Controller::add_term_rows(const cbf::BarrierTerm& term, TermKind kind,
                                const cbf::TermInput& input, double gain, int slack_column,
-                               double arc_dip_rate, StepResult& result) noexcept {
+                               double arc_dip_rate, StepResult& result,
+                               int relaxable_rows) noexcept {
   const int written = term.write(input, std::span<cbf::BarrierSample>(samples_));
   TermReport& report = result.terms[static_cast<int>(kind)];
   report.rows = written;
@@ -195,8 +226,9 @@ void Controller::add_term_rows(const cbf::BarrierTerm& term, TermKind kind,
                          arc_dip_rate,
                          inner_margin,
                          slack_column,
-                         stl_slack_column_,
-                         fov_slack_column_};
+                         relaxable_rows,
+                         num_inputs_,
+                         problem_.num_variables()};
   const std::span<const cbf::BarrierSample> samples(samples_.data(),
                                                     static_cast<std::size_t>(written));
   const Eigen::Index stride = problem_.A.cols();
@@ -216,7 +248,23 @@ void Controller::add_term_rows(const cbf::BarrierTerm& term, TermKind kind,
   problem_.set_num_rows(first + written);
   row_term_[static_cast<std::size_t>(num_row_terms_)] = kind;
   row_start_[static_cast<std::size_t>(++num_row_terms_)] = first + written;
-  if (slack_column >= 0 && written > 0) problem_.upper(slack_column) = kInfinity;
+  if (slack_column >= 0 && std::min(written, relaxable_rows) > 0) {
+    problem_.upper(slack_column) = kInfinity;
+  }
+}
+
+void Controller::add_no_closing_row(const model::State& x, const cbf::User& user) noexcept {
+  // d/dt ||p - p_user||^2 with the user held still: 2 (p - p_user)^T (f + g u) >= 0.
+  const Eigen::Vector2d offset = x.head<2>() - user.position;
+  const int row = problem_.num_rows();
+  problem_.A.row(row).setZero();
+  for (int i = 0; i < num_inputs_; ++i) {
+    problem_.A(row, i) = offset.x() * g_(0, i) + offset.y() * g_(1, i);
+  }
+  problem_.b(row) = -(offset.x() * drift_(0) + offset.y() * drift_(1));
+  problem_.set_num_rows(row + 1);
+  row_term_[static_cast<std::size_t>(num_row_terms_)] = TermKind::kPeople;
+  row_start_[static_cast<std::size_t>(++num_row_terms_)] = row + 1;
 }
 
 void Controller::fail(StepStatus status, StepResult& result) noexcept {
@@ -228,6 +276,8 @@ void Controller::fail(StepStatus status, StepResult& result) noexcept {
   result.planar_speed = 0.0;
   result.stl_slack = 0.0;
   result.fov_slack = 0.0;
+  result.anticipation_slack = 0.0;
+  result.people_slack = 0.0;
   result.num_active = 0;
 }
 
@@ -236,6 +286,8 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
   result.num_active = 0;
   result.iterations = 0;
   result.people_dropped = 0;
+  result.fallback = Fallback::kNone;
+  result.people_slack = 0.0;
   result.qp_status = qp::Status::kInvalidInput;
   if (!validate_observation(obs)) return fail(StepStatus::kInvalidInput, result);
 
@@ -243,27 +295,15 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
   model_.input_matrix(x, g_);
   drift_ = model_.drift(x);
 
-  problem_.clear_constraints();
-  build_cost(obs);
-  // The model's wheel box, read at construction (models are immutable).
-  problem_.lower.head(num_inputs_) = input_lower_;
-  problem_.upper.head(num_inputs_) = input_upper_;
-  // A slack column is pinned to 0 until its term writes a row.
-  for (int column : {stl_slack_column_, fov_slack_column_}) {
-    problem_.lower(column) = 0.0;
-    problem_.upper(column) = 0.0;
-  }
-  cbf::write_speed_cap(g_, settings_.max_speed, problem_.num_variables(), problem_.cones[0]);
-  problem_.set_num_cones(1);
+  build_bounds();
+  build_cost(obs, false);
 
   int dropped = 0;
   const cbf::User* user = obs.user ? &*obs.user : nullptr;
   const cbf::TermInput input{x, obs.time, nearest_people(obs, dropped), user};
   result.people_dropped = dropped;
 
-  num_row_terms_ = 0;
-  row_start_[0] = 0;
-  // Hard rows (no slack) get the sampled-data margin; see ControllerSettings::sampling_period.
+  // Hard rows get the sampled-data margin; see ControllerSettings::sampling_period.
   const double arc_dip_rate =
       settings_.sampling_period > 0.0
           ? 0.5 * max_yaw_rate() * reachable_speed_ * settings_.sampling_period
@@ -273,6 +313,8 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
                   arc_dip_rate, result);
     add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain, -1, arc_dip_rate,
                   result);
+    add_term_rows(anticipation_term_, TermKind::kAnticipation, input,
+                  settings_.anticipation_gain, people_slack_column_, 0.0, result);
   }
   if (settings_.enable_fov) {
     add_term_rows(fov_term_, TermKind::kFieldOfView, input, settings_.fov_gain, fov_slack_column_,
@@ -281,16 +323,21 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
   add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_, 0.0,
                 result);
 
-  const qp::Status qp_status = solver_.solve(problem_, qp_result_);
+  qp::Status qp_status = solver_.solve(problem_, qp_result_);
+  if (qp_status == qp::Status::kInfeasible) {
+    qp_status = solve_fallback(obs, input, arc_dip_rate, result);
+  }
   result.qp_status = qp_status;
   result.iterations = qp_result_.iterations;
   switch (qp_status) {
     case qp::Status::kSolved:
     case qp::Status::kInfeasible:
       fill_result(x, result);
-      if (qp_status == qp::Status::kInfeasible) {
+      if (result.fallback != Fallback::kNone) {
         result.status = StepStatus::kInfeasible;
       } else {
+        // The anticipating rows are advice, not a requirement: their slack is reported
+        // (anticipation_slack) but does not make the step "relaxed".
         const bool relaxed =
             result.stl_slack > kSlackTolerance || result.fov_slack > kSlackTolerance;
         result.status = relaxed ? StepStatus::kRelaxed : StepStatus::kSolved;
@@ -303,6 +350,72 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
   }
 }
 
+qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInput& input,
+                                      double arc_dip_rate, StepResult& result) noexcept {
+  // The terms' reports describe the rows of the QP that was solved: this one.
+  result.terms = {};
+  build_bounds();
+  build_cost(obs, true);
+  int people_first = 0;
+  int people_rows = 0;
+  double capped = 0.0;  // the largest relaxation the capping below made
+  if (separate_safety_rows_) {
+    add_term_rows(obstacle_term_, TermKind::kObstacles, input, settings_.obstacle_gain, -1,
+                  arc_dip_rate, result);
+    // The user's row is the term's last and stays hard; the people rows before it give way.
+    people_first = problem_.num_rows();
+    people_rows = std::min(static_cast<int>(input.people.size()),
+                           people_term_.settings().max_people);
+    add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain,
+                  people_slack_column_, arc_dip_rate, result, people_rows);
+    capped = cap_people_rows(people_first, people_rows);
+  }
+  if (input.user != nullptr) add_no_closing_row(input.x, *input.user);
+  if (settings_.enable_fov) {
+    add_term_rows(fov_term_, TermKind::kFieldOfView, input, settings_.fov_gain, fov_slack_column_,
+                  0.0, result);
+  }
+  add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_, 0.0,
+                result);
+
+  // First each person's row asks no more than the robot can do for it alone, the others
+  // unchanged: one person walking in faster than the robot can retreat then does not loosen
+  // the rows of the people around it. If that still conflicts, every people row gives way by
+  // the least common amount.
+  problem_.upper(people_slack_column_) = 0.0;
+  qp::Status status = fallback_solver_.solve(problem_, qp_result_);
+  if (status == qp::Status::kInfeasible && people_rows > 0) {
+    problem_.upper(people_slack_column_) = kInfinity;
+    status = fallback_solver_.solve(problem_, qp_result_);
+  }
+  if (status == qp::Status::kSolved) {
+    result.fallback = Fallback::kPeopleRelaxed;
+    result.people_slack = capped + std::max(0.0, qp_result_.u(people_slack_column_));
+    return qp::Status::kInfeasible;  // the first QP's verdict: the hard rows conflicted
+  }
+  if (status == qp::Status::kInfeasible) result.fallback = Fallback::kLeastViolation;
+  return status;
+}
+
+double Controller::cap_people_rows(int first, int count) noexcept {
+  // A people row reads a u >= b with a u = dh/dp . v (people rows do not depend on the
+  // heading; the drift is in b) and the speed cap allows any v with ||v|| <= reachable_speed(): alone, the row
+  // can ask at most ||dh/dp|| reachable_speed(). A hair below it, so the capped row keeps an
+  // interior point.
+  constexpr double kReachableFraction = 0.999;
+  double largest = 0.0;
+  for (int r = 0; r < count; ++r) {
+    const cbf::BarrierSample& s = samples_[static_cast<std::size_t>(r)];
+    const double most = kReachableFraction * reachable_speed_ * s.dh_dx.head<2>().norm();
+    double& b = problem_.b(first + r);
+    if (b > most) {
+      largest = std::max(largest, b - most);
+      b = most;
+    }
+  }
+  return largest;
+}
+
 void Controller::fill_result(const model::State& x, StepResult& result) noexcept {
   const qp::Vector& u = qp_result_.u;
   result.input = u.head(num_inputs_);
@@ -310,6 +423,8 @@ void Controller::fill_result(const model::State& x, StepResult& result) noexcept
   has_previous_input_ = true;
   result.stl_slack = std::max(0.0, u(stl_slack_column_));
   result.fov_slack = std::max(0.0, u(fov_slack_column_));
+  result.anticipation_slack =
+      result.fallback == Fallback::kNone ? std::max(0.0, u(people_slack_column_)) : 0.0;
   result.twist = model_.body_twist(x, result.input);
   result.planar_speed = cbf::planar_speed(g_, result.input);
 

@@ -33,6 +33,7 @@ void ControllerSettings::validate() const {
   require_positive("obstacle_gain", obstacle_gain);
   require_positive("person_gain", person_gain);
   require_positive("fov_gain", fov_gain);
+  require_positive("anticipation_gain", anticipation_gain);
   require_non_negative("fov_margin", fov_margin);
   require_positive("max_speed", max_speed);
   require_non_negative("sampling_period", sampling_period);
@@ -40,8 +41,11 @@ void ControllerSettings::validate() const {
   require_positive("stl_slack_quadratic_weight", stl_slack_quadratic_weight);
   require_positive("fov_slack_linear_weight", fov_slack_linear_weight);
   require_positive("fov_slack_quadratic_weight", fov_slack_quadratic_weight);
+  require_positive("anticipation_slack_linear_weight", anticipation_slack_linear_weight);
+  require_positive("anticipation_slack_quadratic_weight", anticipation_slack_quadratic_weight);
   obstacles.validate();
   people.validate();
+  anticipation.validate();
   fov.validate();
   solver.validate();
 }

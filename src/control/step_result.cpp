@@ -18,12 +18,26 @@ std::string_view to_string(StepStatus status) noexcept {
   return "unknown";
 }
 
+std::string_view to_string(Fallback fallback) noexcept {
+  switch (fallback) {
+    case Fallback::kNone:
+      return "none";
+    case Fallback::kPeopleRelaxed:
+      return "people_relaxed";
+    case Fallback::kLeastViolation:
+      return "least_violation";
+  }
+  return "unknown";
+}
+
 std::string_view to_string(TermKind kind) noexcept {
   switch (kind) {
     case TermKind::kObstacles:
       return "obstacles";
     case TermKind::kPeople:
       return "people";
+    case TermKind::kAnticipation:
+      return "anticipation";
     case TermKind::kFieldOfView:
       return "fov";
     case TermKind::kStl:

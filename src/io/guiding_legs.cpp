@@ -49,6 +49,8 @@ void GuidingLegSettings::validate(const std::string& prefix) const {
   }
   if (!(tail_time >= 0.0) || !std::isfinite(tail_time))
     fail("tail_time", tail_time, "must be >= 0");
+  if (!(window_factor >= 1.0) || !std::isfinite(window_factor))
+    fail("window_factor", window_factor, "must be >= 1");
 }
 
 SceneExtent scene_extent(std::span<const sim::TrackPedestrian> tracks, double percentile_low) {

@@ -59,6 +59,7 @@ void read_leg_settings(MapReader& map, GuidingLegSettings& legs) {
   map.field("extent_percentile", legs.extent_percentile);
   map.field("reach_tolerance", legs.reach_tolerance);
   map.field("tail_time", legs.tail_time);
+  map.field("window_factor", legs.window_factor);
 }
 
 SceneSource read_scene(YamlContext& context, const YAML::Node& item, const std::string& path,
@@ -145,8 +146,10 @@ GuidingTask guiding_task(const YAML::Node& settings, const GuidingLegSettings& l
                 number(distance) + " m away passes the pre-flight check (v_max " + number(v_max) +
                 " m/s)");
   };
-  task.reach_deadline = shortest("LegStart", leg.robot.head<2>(), legs.start_offset);
-  task.guide_end = task.reach_deadline + shortest("LegGoal", leg.start, legs.length);
+  task.reach_deadline =
+      std::ceil(legs.window_factor * shortest("LegStart", leg.robot.head<2>(), legs.start_offset));
+  task.guide_end = task.reach_deadline +
+                   std::ceil(legs.window_factor * shortest("LegGoal", leg.start, legs.length));
   task.duration = task.guide_end + legs.tail_time;
   return task;
 }

@@ -753,6 +753,10 @@ Status Solver::solve(const Problem& problem, Result& result) noexcept {
     if (outcome == GiOutcome::kOptimal) {
       status = zero_rows_hold ? Status::kSolved : Status::kInfeasible;
       ws.fill(result, status, 0.0);
+    } else if (outcome == GiOutcome::kInfeasible && !ws.settings.least_violation) {
+      ws.fill_point(result, Status::kInfeasible,
+                    ws.gi.u().cwiseMax(problem.lower).cwiseMin(problem.upper));
+      outcome = GiOutcome::kOptimal;  // answered: no least-violation search
     } else if (outcome == GiOutcome::kInfeasible) {
       outcome = ws.solve_qp(0.0, false);
       if (outcome == GiOutcome::kOptimal) {

@@ -28,7 +28,8 @@ class ContactTracker {
   // One record's clearance to one thing. `present_before`: it was in the scene at record k - 1;
   // `p_other`: its centre at k (unused for obstacles).
   void update(int& open, std::size_t k, ClearanceTo with, int person, double clearance,
-              bool present_before, const Eigen::Vector2d& p_other) {
+              bool present_before, const Eigen::Vector2d& p_other,
+              const Eigen::Vector2d& v_other) {
     if (!(clearance < 0.0)) {
       open = -1;
       return;
@@ -58,11 +59,14 @@ class ContactTracker {
     } else if (k == 0 || !present_before) {
       c.cause = ContactCause::kAppearedOnRobot;
     } else {
-      const Eigen::Vector2d towards = p_other - trace_[k].robot.head<2>();
+      const Eigen::Vector2d towards = (p_other - trace_[k].robot.head<2>()).normalized();
       const bool standing = before.planar_speed < settings_.standing_speed;
-      const bool moving_away = world_velocity(before).dot(towards) <= 0.0;
-      c.cause =
-          standing || moving_away ? ContactCause::kWalkedIntoRobot : ContactCause::kRobotMovedInto;
+      // Who closed the gap: the robot's speed towards the person against the person's towards
+      // the robot. A robot creeping at a runner did not run into it.
+      const double robot_closing = world_velocity(before).dot(towards);
+      const double other_closing = -v_other.dot(towards);
+      c.cause = standing || robot_closing <= other_closing ? ContactCause::kWalkedIntoRobot
+                                                            : ContactCause::kRobotMovedInto;
     }
     open = static_cast<int>(out_.contacts.size());
     out_.contacts.push_back(c);
@@ -118,7 +122,7 @@ ContactMetrics find_contacts(std::span<const TraceRecord> trace, const World& wo
         people != nullptr ? people->step(k) : std::span<const PedestrianSample>{};
     const StepClearance c =
         step_clearance(r, world, now, settings.robot_radius, settings.user_radius);
-    tracker.update(open_obstacle, k, ClearanceTo::kObstacle, -1, c.obstacle, true, {});
+    tracker.update(open_obstacle, k, ClearanceTo::kObstacle, -1, c.obstacle, true, {}, {});
     const Eigen::Vector2d p = r.robot.head<2>();
     for (std::size_t i = 0; i < num_people; ++i) {
       const PedestrianSample& sample = now[i];
@@ -128,9 +132,10 @@ ContactMetrics find_contacts(std::span<const TraceRecord> trace, const World& wo
                                    : StepClearance::kInf;
       const bool present_before = k > 0 && people->step(k - 1)[i].present;
       tracker.update(open_person[i], k, ClearanceTo::kPedestrian, static_cast<int>(i), clearance,
-                     present_before, sample.person.position);
+                     present_before, sample.person.position, sample.person.velocity);
     }
-    tracker.update(open_user, k, ClearanceTo::kUser, -1, c.user, true, r.user_position);
+    tracker.update(open_user, k, ClearanceTo::kUser, -1, c.user, true, r.user_position,
+                   r.user_velocity);
   }
 
   for (const Contact& contact : out.contacts) {

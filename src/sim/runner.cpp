@@ -92,8 +92,10 @@ void Runner::step(int k, TraceRecord& record) noexcept {
   const std::span<PedestrianSample> samples = crowd_record_.step(static_cast<std::size_t>(k));
   motion_->sample(t, samples);
   std::size_t num_people = 0;
-  for (const PedestrianSample& sample : samples) {
-    if (sample.present) people_[num_people++] = sample.person;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (!samples[i].present) continue;
+    people_[num_people] = samples[i].person;
+    people_[num_people++].id = static_cast<int>(i);  // crowd order, for predictors
   }
   control::Observation observation;
   observation.time = t;
@@ -101,7 +103,9 @@ void Runner::step(int k, TraceRecord& record) noexcept {
   if (detector_.detected()) {
     observation.user = perceived;
   } else if (settings_.undetected_user_as_pedestrian) {
-    people_[num_people++] = cbf::Person{user.position, user.velocity, settings_.user_radius};
+    // Coming to be detected, the user stops beside the robot: no anticipating row.
+    people_[num_people++] =
+        cbf::Person{user.position, user.velocity, settings_.user_radius, -1, false};
   }
   observation.people = std::span<const cbf::Person>(people_.data(), num_people);
 

@@ -26,6 +26,12 @@ struct Person {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
   double radius = 0.25;
+  /// The perceiver's identity for this person (e.g. its track's index in the crowd), so a
+  /// cbf::PeoplePredictor can look it up; -1 = unknown.
+  int id = -1;
+  /// false: the instantaneous row only, no anticipating row (e.g. the user walking up to the
+  /// robot to be detected, who will stop beside it rather than walk on through it).
+  bool anticipate = true;
 };
 
 /// The guided user as perceived: world position [m] and velocity [m/s].

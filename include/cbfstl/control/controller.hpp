@@ -1,10 +1,14 @@
 #pragma once
 /// \file
 /// The controller: every step it assembles one QP from the constraint terms (method.md
-/// section 5), solves it and applies the relaxation ladder:
-///   hard   : static obstacles, people, wheel box, planar speed cap (cone)
-///   soft   : the STL row and the FOV rows, each group with its own slack and weights
-///   fallback: if the hard rows alone conflict, the least-violation command (kInfeasible).
+/// section 5), solves it and applies the relaxation ladder (docs/design/controller.md):
+///   hard    : static obstacles, people and the user, wheel box, planar speed cap (cone)
+///   soft    : the anticipating people rows, the FOV rows and the STL row, each group with
+///             its own slack and weights
+///   fallback: if the hard rows conflict (kInfeasible), a second QP keeps obstacles, the
+///             user's row and "never close on the user" hard, relaxes the people rows by
+///             the least amount, and prefers stopping (Fallback::kPeopleRelaxed); only if
+///             those conflict too, the least-violation command (Fallback::kLeastViolation).
 /// step() never throws and never allocates; all storage is sized at construction.
 
 #include <array>
@@ -14,6 +18,7 @@
 #include "cbfstl/cbf/field_of_view.hpp"
 #include "cbfstl/cbf/obstacles.hpp"
 #include "cbfstl/cbf/people.hpp"
+#include "cbfstl/cbf/predicted_people.hpp"
 #include "cbfstl/cbf/stl_barrier.hpp"
 #include "cbfstl/control/settings.hpp"
 #include "cbfstl/control/step_result.hpp"
@@ -32,6 +37,8 @@ class Controller {
 
   /// The STL barrier to enforce (not owned; null = none).
   void set_stl_barrier(cbf::BarrierProvider* provider) noexcept;
+  /// Where the anticipating rows expect people to go (not owned; null = constant velocity).
+  void set_people_predictor(const cbf::PeoplePredictor* predictor) noexcept;
   /// false: no obstacle and people rows, because the STL barrier carries them (folded safety,
   /// cbf::FoldedSafetyBarrier). Default true.
   void set_separate_safety_rows(bool enabled) noexcept { separate_safety_rows_ = enabled; }
@@ -63,19 +70,34 @@ class Controller {
   bool validate_observation(const Observation& observation) const noexcept;
   std::span<const cbf::Person> nearest_people(const Observation& observation,
                                               int& dropped) noexcept;
-  void build_cost(const Observation& observation) noexcept;
+  /// The cost; `fallback`: only the input weight (stopping preferred) and the people slack.
+  void build_cost(const Observation& observation, bool fallback) noexcept;
+  /// The wheel box, the slack columns pinned to 0 and the speed cap.
+  void build_bounds() noexcept;
   double max_yaw_rate() const noexcept;
-  /// Writes the term's rows; arc_dip_rate > 0 adds the sampled-data margin (hard rows only).
+  /// Writes the term's rows; arc_dip_rate > 0 adds the sampled-data margin. The first
+  /// `relaxable_rows` rows get the slack column (when >= 0), the rest are hard.
   void add_term_rows(const cbf::BarrierTerm& term, TermKind kind, const cbf::TermInput& input,
                      double gain, int slack_column, double arc_dip_rate,
-                     StepResult& result) noexcept;
+                     StepResult& result, int relaxable_rows = kAllRows) noexcept;
+  /// The row "the robot's own velocity does not reduce its distance to the user".
+  void add_no_closing_row(const model::State& x, const cbf::User& user) noexcept;
+  /// The second QP of the relaxation ladder, after the first proved the hard rows conflict.
+  qp::Status solve_fallback(const Observation& observation, const cbf::TermInput& input,
+                            double arc_dip_rate, StepResult& result) noexcept;
+  /// Lowers each of the `count` people rows from row `first` to what the robot could do for
+  /// that row alone; returns the largest lowering (the fallback's first stage).
+  double cap_people_rows(int first, int count) noexcept;
   void fill_result(const model::State& x, StepResult& result) noexcept;
+
+  static constexpr int kAllRows = 1 << 30;
   void fail(StepStatus status, StepResult& result) noexcept;
 
   const model::RobotModel& model_;
   ControllerSettings settings_;
   cbf::ObstacleTerm obstacle_term_;
   cbf::PeopleTerm people_term_;
+  cbf::PredictedPeopleTerm anticipation_term_;
   cbf::FieldOfViewTerm fov_term_;
   cbf::StlBarrierTerm stl_term_;
 
@@ -83,6 +105,8 @@ class Controller {
   int num_inputs_;
   int stl_slack_column_;
   int fov_slack_column_;
+  // The anticipating rows' slack; in the fallback QP the people rows' slack.
+  int people_slack_column_;
 
   model::Input input_lower_;  // the model's wheel box, read at construction
   model::Input input_upper_;
@@ -96,14 +120,16 @@ class Controller {
   std::vector<cbf::BarrierSample> samples_;
   // This step's terms in the order their rows were written: rows [row_start_[j],
   // row_start_[j + 1]) are term row_term_[j]'s.
-  std::array<TermKind, kNumTermKinds> row_term_{};
-  std::array<int, kNumTermKinds + 1> row_start_{};
+  // One more entry for the fallback's no-closing row (reported as a people row).
+  std::array<TermKind, kNumTermKinds + 1> row_term_{};
+  std::array<int, kNumTermKinds + 2> row_start_{};
   int num_row_terms_ = 0;
   std::vector<cbf::Person> people_buffer_;
   std::vector<std::pair<double, int>> people_order_;
   qp::Problem problem_;
   qp::Result qp_result_;
-  qp::Solver solver_;
+  qp::Solver solver_;           // the first QP: reports a conflict, no least-violation search
+  qp::Solver fallback_solver_;  // the fallback QP, warm-started from its own last solve
 };
 
 }  // namespace cbfstl::control

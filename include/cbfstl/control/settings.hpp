@@ -6,6 +6,7 @@
 #include "cbfstl/cbf/field_of_view.hpp"
 #include "cbfstl/cbf/obstacles.hpp"
 #include "cbfstl/cbf/people.hpp"
+#include "cbfstl/cbf/predicted_people.hpp"
 #include "cbfstl/qp/solver.hpp"
 
 namespace cbfstl::control {
@@ -32,6 +33,9 @@ struct ControllerSettings {
   double obstacle_gain = 2.0;
   double person_gain = 2.0;
   double fov_gain = 2.0;
+  /// Gain of the anticipating people rows (cbf::PredictedPeopleTerm): how fast the robot
+  /// leaves a person's predicted path [1/s].
+  double anticipation_gain = 1.0;
   /// The FOV rows keep the user this far inside the sector's edges and the distance band [m],
   /// >= 0 (beyond the paper). The rows hold h >= 0 at each sample in continuous time only; the
   /// user's own motion within a held step (its lag and noise, which the controller cannot
@@ -59,9 +63,16 @@ struct ControllerSettings {
   double stl_slack_quadratic_weight = 1e2;
   double fov_slack_linear_weight = 1e3;
   double fov_slack_quadratic_weight = 1e1;
+  /// The anticipating rows' slack: below the STL row's, so that a predicted path ahead is
+  /// a reason to step aside, not a reason to stop making progress.
+  double anticipation_slack_linear_weight = 3e3;
+  double anticipation_slack_quadratic_weight = 3e1;
 
   cbf::ObstacleTermSettings obstacles;
   cbf::PeopleTermSettings people;
+  /// Anticipating people rows: each person's predicted path over a horizon, soft
+  /// (cbf::PredictedPeopleTerm; horizon 0 = off).
+  cbf::AnticipationSettings anticipation;
   cbf::FieldOfViewSettings fov;
   /// The step reads the QP's answer, never its dual certificate: off by default.
   qp::SolverSettings solver{.certificate = false};

@@ -27,16 +27,28 @@ struct Observation {
 enum class StepStatus {
   kSolved,         ///< every row met, no slack used
   kRelaxed,        ///< hard rows met; STL and/or FOV rows needed slack (see the slacks)
-  kInfeasible,     ///< the hard rows conflict: least-violation command
+                   ///< (the anticipating rows' slack alone does not count)
+  kInfeasible,     ///< the hard rows conflict: the prioritised fallback's command (fallback)
   kSolverFailure,  ///< the solver hit its iteration limit: zero command
   kInvalidInput,   ///< NaN/inf in the observation or a term: zero command
 };
 
 [[nodiscard]] std::string_view to_string(StepStatus status) noexcept;
 
+/// What the controller gave up when the hard rows conflicted (StepStatus::kInfeasible),
+/// docs/design/controller.md "Fallback".
+enum class Fallback {
+  kNone,            ///< the hard rows held
+  kPeopleRelaxed,   ///< obstacles, the user's row and "never close on the user" held; the
+                    ///< people rows were relaxed by StepResult::people_slack, the least needed
+  kLeastViolation,  ///< even those conflict: the command that violates them least
+};
+
+[[nodiscard]] std::string_view to_string(Fallback fallback) noexcept;
+
 /// The constraint terms, in row order.
-enum class TermKind { kObstacles = 0, kPeople, kFieldOfView, kStl };
-inline constexpr int kNumTermKinds = 4;
+enum class TermKind { kObstacles = 0, kPeople, kAnticipation, kFieldOfView, kStl };
+inline constexpr int kNumTermKinds = 5;
 [[nodiscard]] std::string_view to_string(TermKind kind) noexcept;
 
 struct TermReport {
@@ -60,6 +72,12 @@ struct StepResult {
   double planar_speed = 0.0;                  ///< ||v|| [m/s]
   double stl_slack = 0.0;                     ///< slack of the STL row (0 = met)
   double fov_slack = 0.0;                     ///< slack shared by the FOV rows (0 = met)
+  /// Slack shared by the anticipating people rows (0 = met).
+  double anticipation_slack = 0.0;
+  Fallback fallback = Fallback::kNone;
+  /// How far the fallback relaxed the people rows (Fallback::kPeopleRelaxed), in barrier
+  /// units [m^2]; 0 otherwise.
+  double people_slack = 0.0;
   std::array<TermReport, kNumTermKinds> terms{};
   std::array<ActiveRow, qp::kMaxVariables + qp::kMaxCones> active{};
   int num_active = 0;

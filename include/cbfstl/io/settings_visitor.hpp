@@ -19,6 +19,7 @@
 #include "cbfstl/cbf/field_of_view.hpp"
 #include "cbfstl/cbf/obstacles.hpp"
 #include "cbfstl/cbf/people.hpp"
+#include "cbfstl/cbf/predicted_people.hpp"
 #include "cbfstl/control/settings.hpp"
 #include "cbfstl/model/omni3.hpp"
 #include "cbfstl/model/single_integrator.hpp"
@@ -71,6 +72,13 @@ void visit(V& v, S& s) {
   v.field("user_radius", s.user_radius);
 }
 
+template <class V, SettingsOf<cbf::AnticipationSettings> S>
+void visit(V& v, S& s) {
+  v.field("horizon", s.horizon);
+  v.field("step", s.step);
+  v.field("spread", s.spread);
+}
+
 template <class V, SettingsOf<cbf::FieldOfViewSettings> S>
 void visit(V& v, S& s) {
   v.angle("width", s.width);
@@ -97,6 +105,7 @@ void visit(V& v, S& s) {
   v.field("obstacle_gain", s.obstacle_gain);
   v.field("person_gain", s.person_gain);
   v.field("fov_gain", s.fov_gain);
+  v.field("anticipation_gain", s.anticipation_gain);
   v.field("fov_margin", s.fov_margin);
   v.field("max_speed", s.max_speed);
   v.field("sampling_period", s.sampling_period);
@@ -105,8 +114,11 @@ void visit(V& v, S& s) {
   v.field("stl_slack_quadratic_weight", s.stl_slack_quadratic_weight);
   v.field("fov_slack_linear_weight", s.fov_slack_linear_weight);
   v.field("fov_slack_quadratic_weight", s.fov_slack_quadratic_weight);
+  v.field("anticipation_slack_linear_weight", s.anticipation_slack_linear_weight);
+  v.field("anticipation_slack_quadratic_weight", s.anticipation_slack_quadratic_weight);
   v.section("obstacles", s.obstacles);
   v.section("people", s.people);
+  v.section("anticipation", s.anticipation);
   v.section("fov", s.fov);
   v.section("solver", s.solver);
 }

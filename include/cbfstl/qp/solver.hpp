@@ -32,6 +32,11 @@ struct SolverSettings {
   /// primal_residual is filled, which the method's last scan of the rows yields almost free;
   /// the answer itself is the same. For loops that never read them (control::Controller).
   bool certificate = true;
+  /// When the rows conflict, find the least-violation point (a bisection of QP solves, tens
+  /// of microseconds). false: answer Status::kInfeasible as soon as the conflict is proved,
+  /// with u a point of the box (for callers that handle a conflict themselves, as the
+  /// controller's prioritised fallback does).
+  bool least_violation = true;
 
   /// Throws cbfstl::Error naming the field and the value.
   void validate() const;
@@ -53,7 +58,9 @@ class Solver {
   /// and the cones that minimises the largest scaled row violation max_i (b_i - a_i u) /
   /// ||a_i|| over the non-zero rows, ties broken by the objective (a zero row a_i = 0 is
   /// satisfied iff b_i <= 0 and cannot be influenced). When the box and the cones alone
-  /// are empty, u is the box-clamped last iterate and primal_residual its violation.
+  /// are empty, u is the box-clamped last iterate and primal_residual its violation. With
+  /// SolverSettings::least_violation off, conflicting rows give kInfeasible at once, u in the
+  /// box.
   Status solve(const Problem& problem, Result& result) noexcept;
 
   /// Forgets the warm start.

@@ -10,9 +10,10 @@
 ///   record): it came into the scene already overlapping, e.g. a recorded track that starts
 ///   inside the robot;
 /// - walked_into_robot: over the step that led into the contact (record onset - 1) the robot
-///   stood (planar speed < MetricsSettings::standing_speed) or moved away from the person
-///   (v_robot . (p_person - p_robot) <= 0, positions at the onset);
-/// - robot_moved_into: otherwise.
+///   stood (planar speed < MetricsSettings::standing_speed) or closed the gap no faster than
+///   the person did (v_robot . u <= -v_person . u, u the unit vector from the robot to the
+///   person at the onset, v_person the person's velocity there);
+/// - robot_moved_into: otherwise, the robot did most of the closing.
 /// Obstacles do not move: a contact with them is always robot_moved_into.
 
 #include <array>

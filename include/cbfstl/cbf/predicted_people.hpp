@@ -1,0 +1,70 @@
+#pragma once
+/// \file
+/// Anticipating people rows (beyond the paper; docs/design/controller.md): for person j with
+/// predicted path P_j (its position now and at t + step, t + 2 step, ... up to the horizon,
+/// from a cbf::PeoplePredictor), the barrier keeps the robot off that path:
+///     h = min over s in [0, horizon] of ||p - P_j(s)|| - (D_j + spread ||v_j|| s),
+///     D_j = r_j + R + d_safe,  dh/dx = [n^T, 0],  dh/dt = -n^T v_j,  n = (p - c) / ||p - c||,
+/// with c = P_j(s*) the minimising point of the polyline P_j (on the path itself, n is the
+/// normal to the person's left): a disc that grows as the prediction grows uncertain. The distance, not its square as in the hard rows: the squared
+/// distance's gradient vanishes on the path, exactly where the row must say which way to
+/// step. The path is taken to move with the
+/// person (dh/dt uses its velocity; exact for constant velocity, where P_j is a segment
+/// sliding at v_j). A person walking at the robot then puts the robot on its path long
+/// before the distance row binds, and the row asks the robot to step aside while it still
+/// can; a person crossing ahead makes it slow down or pass behind. These rows are soft (the
+/// controller gives them one slack): a path can cover the robot when nothing is wrong. The
+/// instantaneous people rows (cbf::PeopleTerm) stay the hard guarantee.
+
+#include "cbfstl/cbf/barrier.hpp"
+#include "cbfstl/cbf/people.hpp"
+#include "cbfstl/cbf/people_predictor.hpp"
+
+namespace cbfstl::cbf {
+
+struct AnticipationSettings {
+  /// How far ahead each person's path is predicted [s], >= 0; 0 = no anticipating rows.
+  double horizon = 2.0;
+  /// Time between predicted points [s], > 0; the path has ceil(horizon / step) segments, at
+  /// most kMaxPredictedPoints. For constant velocity one segment is exact.
+  double step = 0.5;
+  /// The heading uncertainty of a prediction [rad], >= 0: a person walking at speed v may
+  /// turn, so its position s seconds ahead is known to within about spread v s (15 degrees at
+  /// 1.3 m/s: 0.34 m after a second). The row keeps the robot D + spread ||v_j|| s from the
+  /// predicted position at t + s; a standing person's disc does not grow.
+  double spread = 0.25;
+  /// Throws cbfstl::Error naming the field and value.
+  void validate() const;
+};
+
+/// Points a predicted path may have after the person's current position.
+inline constexpr int kMaxPredictedPoints = 16;
+
+/// One row per perceived person (input order, at most people.max_people) whose predicted
+/// path passes nearer the robot than its current position does; a person whose nearest path
+/// point is where it stands adds nothing the hard row does not already hold. The user is
+/// never anticipated (it follows the robot, so its path points at it).
+class PredictedPeopleTerm final : public BarrierTerm {
+ public:
+  /// `people` gives the radii and margins (those of the hard rows) and the row capacity.
+  /// Throws cbfstl::Error for invalid settings.
+  PredictedPeopleTerm(const AnticipationSettings& settings, const PeopleTermSettings& people);
+
+  /// The predictor to ask (not owned; null = constant velocity).
+  void set_predictor(const PeoplePredictor* predictor) noexcept;
+
+  [[nodiscard]] int max_rows() const noexcept override;
+  int write(const TermInput& input, std::span<BarrierSample> out) const noexcept override;
+  [[nodiscard]] std::string_view name() const noexcept override { return "anticipation"; }
+  [[nodiscard]] bool enabled() const noexcept { return points_ > 0; }
+  [[nodiscard]] const AnticipationSettings& settings() const noexcept { return settings_; }
+
+ private:
+  AnticipationSettings settings_;
+  PeopleTermSettings people_;
+  int points_;  // predicted points per path; 0 when the horizon is 0
+  ConstantVelocityPredictor constant_velocity_;
+  const PeoplePredictor* predictor_;
+};
+
+}  // namespace cbfstl::cbf

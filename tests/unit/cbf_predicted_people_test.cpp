@@ -1,0 +1,180 @@
+// Anticipating people rows: hand-worked values, the skip rule, the growing disc, the
+// derivatives against finite differences of the path, and a pluggable predictor.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "cbfstl/cbf/predicted_people.hpp"
+#include "cbfstl/error.hpp"
+
+namespace cbfstl::cbf {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr double kTol = 1e-12;
+// D = person radius 0.25 + robot radius 0.3 + safety margin 0.2.
+constexpr double kClearance = 0.75;
+
+AnticipationSettings straight(double horizon, double spread) {
+  AnticipationSettings s;
+  s.horizon = horizon;
+  s.step = horizon > 0.0 ? horizon : 0.5;  // one segment
+  s.spread = spread;
+  return s;
+}
+
+int write_one(const PredictedPeopleTerm& term, const Eigen::Vector2d& robot, const Person& person,
+              BarrierSample& out, double t = 0.0) {
+  const std::array<Person, 1> people{person};
+  TermInput input;
+  input.x << robot.x(), robot.y(), 0.3;
+  input.t = t;
+  input.people = people;
+  std::array<BarrierSample, 64> samples;
+  const int written = term.write(input, samples);
+  if (written > 0) out = samples[0];
+  return written;
+}
+
+TEST(PredictedPeopleTerm, PersonWalkingAtTheRobotPutsItOnThePath) {
+  const PredictedPeopleTerm term(straight(2.0, 0.0), {});
+  EXPECT_EQ(term.name(), "anticipation");
+  EXPECT_EQ(term.max_rows(), 64);
+  // Walking along x at 1 m/s from (0, 0); the robot 1.5 m ahead and 0.5 m to the side: the
+  // nearest path point is (1.5, 0), reached after 1.5 s.
+  BarrierSample s;
+  ASSERT_EQ(write_one(term, {1.5, 0.5}, Person{{0.0, 0.0}, {1.0, 0.0}, 0.25}, s), 1);
+  EXPECT_NEAR(s.h, 0.5 - kClearance, kTol);
+  EXPECT_NEAR(s.dh_dx(0), 0.0, kTol);
+  EXPECT_NEAR(s.dh_dx(1), 1.0, kTol);
+  EXPECT_EQ(s.dh_dx(2), 0.0);
+  EXPECT_NEAR(s.dh_dt, 0.0, kTol);  // the path slides along itself
+}
+
+TEST(PredictedPeopleTerm, NoRowWhereTheNearestPointIsThePersonItself) {
+  const PredictedPeopleTerm term(straight(2.0, 0.3), {});
+  BarrierSample s;
+  // Walking away from the robot, and standing still: the hard row says it all.
+  EXPECT_EQ(write_one(term, {-2.0, 0.0}, Person{{0.0, 0.0}, {1.0, 0.0}, 0.25}, s), 0);
+  EXPECT_EQ(write_one(term, {2.0, 0.0}, Person{{0.0, 0.0}, {0.0, 0.0}, 0.25}, s), 0);
+  // Horizon 0 switches the term off.
+  const PredictedPeopleTerm off(straight(0.0, 0.3), {});
+  EXPECT_EQ(off.max_rows(), 0);
+  EXPECT_EQ(write_one(off, {2.0, 0.0}, Person{{0.0, 0.0}, {-1.0, 0.0}, 0.25}, s), 0);
+}
+
+TEST(PredictedPeopleTerm, SpreadGrowsTheDiscAlongThePath) {
+  // Spread 0.5 at 1 m/s: the disc grows by 0.5 m/s, and the worst point moves later than the
+  // perpendicular foot. Robot at (1, 1),
+  // person along x at 1 m/s over 2 s: minimise sqrt(1 + (s - 1)^2) - 0.5 s over [0, 2].
+  const PredictedPeopleTerm term(straight(2.0, 0.5), {});
+  BarrierSample s;
+  ASSERT_EQ(write_one(term, {1.0, 1.0}, Person{{0.0, 0.0}, {1.0, 0.0}, 0.25}, s), 1);
+  double best = 1e9;
+  for (int i = 0; i <= 200000; ++i) {
+    const double t = 2.0 * i / 200000.0;
+    best = std::min(best, std::hypot(1.0 - t, 1.0) - 0.5 * t);
+  }
+  EXPECT_NEAR(s.h, best - kClearance, 1e-9);
+  EXPECT_LT(s.h, 1.0 - kClearance - 0.5);  // below the no-spread value minus half the growth
+}
+
+TEST(PredictedPeopleTerm, OnThePathItStepsToThePersonsLeft) {
+  const PredictedPeopleTerm term(straight(2.0, 0.0), {});
+  BarrierSample s;
+  ASSERT_EQ(write_one(term, {1.0, 0.0}, Person{{0.0, 0.0}, {1.0, 0.0}, 0.25}, s), 1);
+  EXPECT_NEAR(s.h, -kClearance, kTol);
+  EXPECT_NEAR(s.dh_dx(0), 0.0, kTol);
+  EXPECT_NEAR(s.dh_dx(1), 1.0, kTol);  // +y is the left of a person walking along +x
+}
+
+TEST(PredictedPeopleTerm, DerivativesMatchFiniteDifferences) {
+  const PredictedPeopleTerm term(straight(2.0, 0.3), {});
+  const Person person{{0.2, -0.4}, {0.9, 0.35}, 0.25};
+  const Eigen::Vector2d robot(1.3, 0.6);
+  BarrierSample s;
+  ASSERT_EQ(write_one(term, robot, person, s), 1);
+  constexpr double kStep = 1e-6;
+  for (int axis = 0; axis < 2; ++axis) {
+    Eigen::Vector2d plus = robot;
+    Eigen::Vector2d minus = robot;
+    plus(axis) += kStep;
+    minus(axis) -= kStep;
+    BarrierSample a;
+    BarrierSample b;
+    ASSERT_EQ(write_one(term, plus, person, a), 1);
+    ASSERT_EQ(write_one(term, minus, person, b), 1);
+    EXPECT_NEAR(s.dh_dx(axis), (a.h - b.h) / (2 * kStep), 1e-6) << "axis " << axis;
+  }
+  // Time: the person (and its path) a step later.
+  Person later = person;
+  later.position += kStep * person.velocity;
+  Person earlier = person;
+  earlier.position -= kStep * person.velocity;
+  BarrierSample a;
+  BarrierSample b;
+  ASSERT_EQ(write_one(term, robot, later, a), 1);
+  ASSERT_EQ(write_one(term, robot, earlier, b), 1);
+  EXPECT_NEAR(s.dh_dt, (a.h - b.h) / (2 * kStep), 1e-6);
+}
+
+/// A predictor that knows the person will turn: it goes along +y after the first step.
+class TurningPredictor final : public PeoplePredictor {
+ public:
+  void predict(const Person& person, double /*t*/, double step,
+               std::span<Eigen::Vector2d> out) const noexcept override {
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      out[k] = person.position + Eigen::Vector2d(step, static_cast<double>(k) * step);
+    }
+  }
+};
+
+TEST(PredictedPeopleTerm, AsksThePredictorItIsGiven) {
+  AnticipationSettings settings;
+  settings.horizon = 2.0;
+  settings.step = 0.5;
+  settings.spread = 0.0;
+  PredictedPeopleTerm term(settings, {});
+  const Person person{{0.0, 0.0}, {1.0, 0.0}, 0.25};
+  BarrierSample s;
+  // Constant velocity: the robot at (0.5, 1.5) is 1.5 m off the straight path.
+  ASSERT_EQ(write_one(term, {0.5, 1.5}, person, s), 1);
+  EXPECT_NEAR(s.h, 1.5 - kClearance, kTol);
+  // Turning: the path reaches (0.5, 1.5) itself at its last point.
+  const TurningPredictor turning;
+  term.set_predictor(&turning);
+  ASSERT_EQ(write_one(term, {0.5, 1.5}, person, s), 1);
+  EXPECT_NEAR(s.h, -kClearance, kTol);
+  term.set_predictor(nullptr);  // back to constant velocity
+  ASSERT_EQ(write_one(term, {0.5, 1.5}, person, s), 1);
+  EXPECT_NEAR(s.h, 1.5 - kClearance, kTol);
+}
+
+TEST(AnticipationSettings, RejectsBadValuesNamingTheField) {
+  AnticipationSettings s;
+  s.horizon = -1.0;
+  try {
+    s.validate();
+    FAIL() << "expected cbfstl::Error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("anticipation.horizon = -1"));
+  }
+  s = AnticipationSettings{};
+  s.spread = std::nan("");
+  EXPECT_THROW(s.validate(), Error);
+  s = AnticipationSettings{};
+  s.horizon = 10.0;
+  s.step = 0.1;  // 100 points
+  try {
+    s.validate();
+    FAIL() << "expected cbfstl::Error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("anticipation.step = 0.1"));
+  }
+}
+
+}  // namespace
+}  // namespace cbfstl::cbf

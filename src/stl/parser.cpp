@@ -265,23 +265,40 @@ class Parser {
   }
 
   // ---- formulas -----------------------------------------------------------------------
+  // `a -> b -> c` is `(a -> b) -> c`: left-associative, as in RTAMT's grammar (a
+  // left-recursive ANTLR rule without a right-associativity option).
   Term parse_implies() {
     DepthGuard guard(*this);
     const std::size_t first = pos_;
     Term lhs = parse_or();
-    if (peek().kind == TokenKind::kArrow || is_word("implies")) {
+    while (peek().kind == TokenKind::kArrow || is_word("implies")) {
       const Token op = advance();
       require_operand(op);
-      Term rhs = parse_implies();  // right-associative
+      Term rhs = parse_or();
       Formula f;
       f.op = FormulaOp::kImplies;
       const Size size = grow({lhs.size, rhs.size}, op.where);
       f.children.push_back(to_formula(std::move(lhs)));
       f.children.push_back(to_formula(std::move(rhs)));
       f.where = span_from(first);
-      return formula_term(std::move(f), size);
+      lhs = formula_term(std::move(f), size);
     }
+    check_unsupported_binary();
     return lhs;
+  }
+
+  // RTAMT's binary operators that cbfstl leaves out, met where a binary operator may
+  // follow a formula: say what to write instead.
+  void check_unsupported_binary() const {
+    if (peek().kind != TokenKind::kIdentifier) return;
+    const std::string_view w = peek().text;
+    std::string instead;
+    if (w == "xor") instead = "(a and not b) or (not a and b)";
+    if (w == "iff") instead = "(a -> b) and (b -> a)";
+    if (w == "unless") instead = "(a until b) or always a";
+    if (instead.empty()) return;
+    fail(peek().where, "the RTAMT operator 'a " + std::string(w) + " b' is not supported; write " +
+                           instead + " instead");
   }
 
   Term parse_or() { return parse_nary(FormulaOp::kOr); }
@@ -313,24 +330,28 @@ class Parser {
     return formula_term(std::move(f), size);
   }
 
+  // `a until b until c` is `(a until b) until c` (likewise since, and the two mixed):
+  // left-associative, as in RTAMT.
   Term parse_until() {
     DepthGuard guard(*this);
     const std::size_t first = pos_;
     Term lhs = parse_unary();
-    const bool until = is_word("until") || is_word("U");
-    const bool since = is_word("since") || is_word("S");
-    if (!until && !since) return lhs;
-    const Token op = advance();
-    Formula f;
-    f.op = until ? FormulaOp::kUntil : FormulaOp::kSince;
-    f.interval = parse_optional_interval(op);
-    require_operand(op);
-    Term rhs = parse_until();  // right-associative
-    const Size size = grow({lhs.size, rhs.size}, op.where);
-    f.children.push_back(to_formula(std::move(lhs)));
-    f.children.push_back(to_formula(std::move(rhs)));
-    f.where = span_from(first);
-    return formula_term(std::move(f), size);
+    while (true) {
+      const bool until = is_word("until") || is_word("U");
+      const bool since = is_word("since") || is_word("S");
+      if (!until && !since) return lhs;
+      const Token op = advance();
+      Formula f;
+      f.op = until ? FormulaOp::kUntil : FormulaOp::kSince;
+      f.interval = parse_optional_interval(op);
+      require_operand(op);
+      Term rhs = parse_unary();
+      const Size size = grow({lhs.size, rhs.size}, op.where);
+      f.children.push_back(to_formula(std::move(lhs)));
+      f.children.push_back(to_formula(std::move(rhs)));
+      f.where = span_from(first);
+      lhs = formula_term(std::move(f), size);
+    }
   }
 
   std::optional<FormulaOp> unary_temporal() const {

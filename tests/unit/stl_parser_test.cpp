@@ -40,7 +40,10 @@ TEST(StlParser, PrecedenceOfBooleanOperators) {
   EXPECT_EQ(canonical("not a and b"), "((not a) and b)");
   EXPECT_EQ(canonical("a or b and c"), "(a or (b and c))");
   EXPECT_EQ(canonical("a and b or c and d"), "((a and b) or (c and d))");
-  EXPECT_EQ(canonical("a -> b -> c"), "(a implies (b implies c))");
+  // Left-associative, as in RTAMT.
+  EXPECT_EQ(canonical("a -> b -> c"), "((a implies b) implies c)");
+  EXPECT_EQ(canonical("a implies b -> c implies d"), "(((a implies b) implies c) implies d)");
+  EXPECT_EQ(canonical("a -> (b -> c)"), "(a implies (b implies c))");
   EXPECT_EQ(canonical("a or b -> c"), "((a or b) implies c)");
   EXPECT_EQ(canonical("a and b and c"), "(a and b and c)");
   EXPECT_EQ(canonical("(a and b) and c"), "((a and b) and c)");
@@ -50,7 +53,12 @@ TEST(StlParser, PrecedenceOfTemporalOperators) {
   EXPECT_EQ(canonical("always x > 0 and y"), "((always (x > 0)) and y)");
   EXPECT_EQ(canonical("a U b and c"), "((a until b) and c)");
   EXPECT_EQ(canonical("not a U b"), "((not a) until b)");
-  EXPECT_EQ(canonical("a U b U c"), "(a until (b until c))");
+  // Left-associative, as in RTAMT.
+  EXPECT_EQ(canonical("a U b U c"), "((a until b) until c)");
+  EXPECT_EQ(canonical("a until[0,1] b until[2,3] c"), "((a until[0, 1] b) until[2, 3] c)");
+  EXPECT_EQ(canonical("a S b S c"), "((a since b) since c)");
+  EXPECT_EQ(canonical("a since b until c"), "((a since b) until c)");
+  EXPECT_EQ(canonical("a U (b U c)"), "(a until (b until c))");
   EXPECT_EQ(canonical("G[0,10] F[0,2] x > 0"), "(always[0, 10] (eventually[0, 2] (x > 0)))");
   EXPECT_EQ(canonical("x S[1,2] y or z"), "((x since[1, 2] y) or z)");
   EXPECT_EQ(canonical("historically[0,3] x <= 1 -> once y == 2"),
@@ -201,6 +209,15 @@ TEST(StlParserErrors, TypeAndStructureErrors) {
   EXPECT_EQ(headline("next x"),
             "spec:1:1: the RTAMT operator 'next' is not supported (see "
             "docs/specification.md)");
+  EXPECT_EQ(headline("a xor b"),
+            "spec:1:3: the RTAMT operator 'a xor b' is not supported; write (a and not b) or "
+            "(not a and b) instead");
+  EXPECT_EQ(headline("always (x > 0 iff y > 0)"),
+            "spec:1:15: the RTAMT operator 'a iff b' is not supported; write (a -> b) and (b -> "
+            "a) instead");
+  EXPECT_EQ(headline("a and b unless[0,2] c"),
+            "spec:1:9: the RTAMT operator 'a unless b' is not supported; write (a until b) or "
+            "always a instead");
   EXPECT_EQ(headline("abs(x, y) > 0"), "spec:1:1: abs() takes exactly one argument, got 2");
 }
 

@@ -165,6 +165,9 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   SummaryInput input;
   input.scenario = scenario.name;
   input.seed = runner_settings.seed;
+  for (const auto& [name, model] : kPedestrianModelNames) {
+    if (model == scenario.crowd_motion.model) input.pedestrian_model = name;
+  }
   input.speed_cap_mps = controller_settings.max_speed;
   input.guiding_from_s = metrics_settings.view_from;
   input.guiding_to_s = metrics_settings.view_to;

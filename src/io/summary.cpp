@@ -178,6 +178,7 @@ RunSummary summarize_run(const SummaryInput& input, std::span<const sim::TraceRe
   RunSummary s;
   s.scenario = input.scenario;
   s.seed = input.seed;
+  s.pedestrian_model = input.pedestrian_model;
   s.duration_s = trace.empty() ? 0.0 : trace.back().time - trace.front().time;
   s.speed_cap_mps = input.speed_cap_mps;
   s.guiding_from_s = input.guiding_from_s;
@@ -248,6 +249,10 @@ std::string summary_json(const RunSummary& s) {
   j["passed"] = passed(s);
   j["steps"] = m.steps;
   j["duration_s"] = number(s.duration_s);
+
+  Json pedestrians;
+  pedestrians["model"] = s.pedestrian_model;
+  j["pedestrians"] = std::move(pedestrians);
 
   Json stl;
   stl["specification"] = s.specification.empty() ? Json(nullptr) : Json(s.specification);

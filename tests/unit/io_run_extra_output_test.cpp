@@ -73,6 +73,17 @@ TEST_F(RunExtraOutput, IsCalledOnceWithTheRunsFinalData) {
   EXPECT_TRUE(only_final_files());
 }
 
+TEST_F(RunExtraOutput, TheSummaryNamesThePedestrianModelOfTheScenario) {
+  options_.write_files = false;
+  options_.duration = 1.0;
+  for (const auto& [name, model] : kPedestrianModelNames) {
+    scenario_.crowd_motion.model = model;
+    const RunOutcome outcome = run_scenario(scenario_, options_);
+    EXPECT_EQ(outcome.summary.pedestrian_model, name);
+    EXPECT_EQ(outcome.data.summary["pedestrians"]["model"], name);
+  }
+}
+
 TEST_F(RunExtraOutput, ItsFailurePropagatesOnceTheCsvFilesAreComplete) {
   options_.extra_output = [](const RunData&) { throw std::runtime_error("report failed"); };
   try {

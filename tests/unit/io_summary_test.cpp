@@ -66,6 +66,7 @@ class IoSummary : public ::testing::Test {
             stl::parse_specification("eventually[0,2] robot.x > 2.5 and always robot.speed <= 1")) {
     input_.scenario = "corridor";
     input_.seed = 7;
+    input_.pedestrian_model = "social_force";
     input_.speed_cap_mps = 0.8;
     input_.guiding_from_s = 1.0;
     input_.specification = &spec_;
@@ -126,16 +127,17 @@ TEST_F(IoSummary, SummaryJsonHasEveryKeyInAFixedOrder) {
   const auto j = nlohmann::ordered_json::parse(summary_json(summary()));
   std::vector<std::string> keys;
   for (const auto& [key, value] : j.items()) keys.push_back(key);
-  EXPECT_EQ(keys,
-            (std::vector<std::string>{"scenario", "seed", "cbfstl_version", "passed", "steps",
-                                      "duration_s", "stl", "safety", "speed", "fov", "controller",
-                                      "navigation", "contacts", "proxemics", "user"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "cbfstl_version", "passed", "steps",
+                                            "duration_s", "pedestrians", "stl", "safety", "speed",
+                                            "fov", "controller", "navigation", "contacts",
+                                            "proxemics", "user"}));
   EXPECT_EQ(j["scenario"], "corridor");
   EXPECT_EQ(j["seed"], 7);
   EXPECT_EQ(j["cbfstl_version"], std::string(kVersion));
   EXPECT_EQ(j["passed"], true);
   EXPECT_EQ(j["steps"], 4);
   EXPECT_EQ(j["duration_s"], 3.0);
+  EXPECT_EQ(j["pedestrians"]["model"], "social_force");
 
   const auto& stl = j["stl"];
   EXPECT_EQ(stl["specification"], "eventually[0,2] robot.x > 2.5 and always robot.speed <= 1");

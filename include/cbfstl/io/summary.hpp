@@ -37,6 +37,8 @@ struct SummaryTask {
 struct SummaryInput {
   std::string scenario;  ///< the scenario's name
   std::uint32_t seed = 0;
+  /// How the pedestrians moved: the scenario's `pedestrians.model` (kPedestrianModelNames).
+  std::string pedestrian_model = "replay";
   double speed_cap_mps = std::numeric_limits<double>::infinity();  ///< v_max [m/s]
   /// The guiding phase [from, to] over which the metrics' in-view ratio was computed [s]
   /// (sim::MetricsSettings::view_from, view_to); reported with the ratio.
@@ -79,8 +81,9 @@ struct TaskSummary {
 struct RunSummary {
   std::string scenario;
   std::uint32_t seed = 0;
-  std::string version{kVersion};  ///< cbfstl's version
-  double duration_s = 0.0;        ///< last record's time - first record's time [s]
+  std::string pedestrian_model = "replay";  ///< SummaryInput::pedestrian_model
+  std::string version{kVersion};            ///< cbfstl's version
+  double duration_s = 0.0;                  ///< last record's time - first record's time [s]
 
   std::string specification;           ///< source text (empty: none)
   std::optional<double> spec_start_s;  ///< time the robustness is evaluated at [s]

@@ -1,0 +1,200 @@
+"""Models and Controller.step: settings validation, hand-worked QP answers, a closed loop that
+must stay safe, and bad input that must raise ValueError, never crash."""
+
+import math
+
+import numpy as np
+import pytest
+
+import cbfstl
+
+
+def test_model_settings_from_kwargs_and_dict():
+    robot = cbfstl.Omni3(wheel_radius=0.04, mount_angles=["30 deg", "150 deg", "270 deg"])
+    assert robot.settings["wheel_radius"] == 0.04
+    assert robot.settings["mount_angles"][0] == pytest.approx(math.pi / 6)
+    assert cbfstl.Omni3({"max_wheel_speed": 10.0}).settings["max_wheel_speed"] == 10.0
+    # Omni3's planar speed limit: r * phidot_max * 2/sqrt(3) ... checked via the box vertices.
+    assert robot.num_inputs == 3 and robot.name == "omni3"
+    si = cbfstl.SingleIntegrator(max_axis_speed=1.5)
+    assert si.max_planar_speed == pytest.approx(1.5 * math.sqrt(2))
+    np.testing.assert_array_equal(si.input_upper, [1.5, 1.5, 3.0])
+
+
+def test_omni3_kinematics_round_trip():
+    robot = cbfstl.Omni3()
+    twist = np.array([0.3, -0.2, 0.5])
+    np.testing.assert_allclose(robot.forward(robot.inverse(twist)), twist, atol=1e-12)
+    # Exact flow: pure rotation leaves the position where it is.
+    w = robot.inverse([0.0, 0.0, 1.0])
+    np.testing.assert_allclose(robot.integrate([1.0, 2.0, 0.0], w, 0.5), [1.0, 2.0, 0.5],
+                               atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"max_sped": 1.0}, "controller.max_sped: unknown key (did you mean 'max_speed'?)"),
+        ({"max_speed": -1}, "controller.max_speed = -1: must be a finite number > 0"),
+        ({"max_speed": "fast"}, "controller.max_speed = fast: expected a number"),
+        ({"enable_fov": 1}, "controller.enable_fov = 1: expected true or false"),
+        ({"people": {"max_people": 2.5}}, "controller.people.max_people = 2.5: expected an integer"),
+        ({"fov": {"width": "ninety"}}, "controller.fov.width = ninety: expected an angle"),
+        ({"max_speed": float("nan")}, "controller.max_speed = nan: must be a finite number"),
+        ({"solver": 3}, "controller.solver = 3: expected a map of keys"),
+    ],
+)
+def test_controller_settings_errors_name_field_and_value(kwargs, message):
+    with pytest.raises(cbfstl.Error) as info:
+        cbfstl.Controller(cbfstl.Omni3(), **kwargs)
+    assert str(info.value).startswith(message)
+    assert isinstance(info.value, ValueError)
+
+
+def test_omni3_settings_error():
+    with pytest.raises(cbfstl.Error, match=r"^omni3.wheel_radius = -1: must be > 0"):
+        cbfstl.Omni3(wheel_radius=-1)
+
+
+def test_settings_dict_round_trips_and_new_fields_appear():
+    c = cbfstl.Controller(cbfstl.Omni3(), settings={"max_speed": 0.7}, stl_gain=2.0)
+    s = c.settings
+    assert s["max_speed"] == 0.7 and s["stl_gain"] == 2.0
+    # Every field the visitor writes reads back (the dict is a valid controller section).
+    again = cbfstl.Controller(cbfstl.Omni3(), settings=s)
+    assert again.settings == s
+
+
+def test_step_hand_worked_single_integrator():
+    # No rows but the speed cap: minimise |u|^2 + |u - u_nom|^2 over ||u_xy|| <= v_max.
+    c = cbfstl.Controller(cbfstl.SingleIntegrator(), max_speed=1.0, smoothing_weight=0.0)
+    r = c.step(0.0, [0.0, 0.0, 0.0], nominal=[1.0, 0.0, 0.4])
+    assert r.status == "solved"
+    np.testing.assert_allclose(r.command, [0.5, 0.0, 0.2], atol=1e-9)
+    # u_nom / 2 = (2, 0) is outside the cap: the cone's radial projection (1, 0).
+    r = c.step(0.02, [0.0, 0.0, 0.0], nominal=[4.0, 0.0, 0.0])
+    np.testing.assert_allclose(r.command, [1.0, 0.0, 0.0], atol=1e-7)
+    assert ("speed_cap", 0) in r.active
+    assert r.planar_speed == pytest.approx(1.0, abs=1e-7)
+    assert set(r.barriers) >= {"obstacles", "people", "fov", "stl"}
+    assert all(math.isinf(v) for v in r.barriers.values())
+
+
+def test_smoothing_weight_holds_previous_command():
+    # With smoothing weight 3: u = (u_nom + 3 u_prev) / 5 after the first step, by hand.
+    c = cbfstl.Controller(cbfstl.SingleIntegrator(), max_speed=5.0, smoothing_weight=3.0)
+    first = c.step(0.0, [0, 0, 0], nominal=[1.0, 0.0, 0.0]).command
+    np.testing.assert_allclose(first, [0.5, 0, 0], atol=1e-9)
+    second = c.step(0.02, [0, 0, 0], nominal=[1.0, 0.0, 0.0]).command
+    np.testing.assert_allclose(second, [(1.0 + 3 * 0.5) / 5, 0, 0], atol=1e-9)
+    c.reset()
+    np.testing.assert_allclose(c.step(0.04, [0, 0, 0], nominal=[1.0, 0, 0]).command, [0.5, 0, 0],
+                               atol=1e-9)
+
+
+def run_filtered(controller, robot, state, goal, people, steps, dt=0.02):
+    """A naive go-to-goal policy through the safety filter; returns the states."""
+    states = [np.array(state, dtype=float)]
+    for k in range(steps):
+        x = states[-1]
+        to_goal = np.asarray(goal) - x[:2]
+        v = 1.0 * to_goal / max(np.linalg.norm(to_goal), 1e-9)
+        nominal = robot.inverse([*(np.array([[math.cos(x[2]), math.sin(x[2])],
+                                              [-math.sin(x[2]), math.cos(x[2])]]) @ v), 0.0])
+        p = people.copy()
+        p[:, :2] += k * dt * p[:, 2:4]
+        r = controller.step(k * dt, x, people=p, nominal=nominal)
+        assert r.status in ("solved", "relaxed"), r.status
+        assert np.all(np.isfinite(r.command))
+        states.append(robot.integrate(x, r.command, dt))
+    return np.array(states)
+
+
+def test_closed_loop_keeps_clearance_from_disc_and_people():
+    robot = cbfstl.Omni3()
+    obstacles = {"discs": [[2.0, 0.35, 0.4]], "segments": [[-1, -2, 6, -2], [-1, 2, 6, 2]]}
+    c = cbfstl.Controller(robot, obstacles=obstacles, max_speed=1.0, sampling_period=0.02)
+    people = np.array([[3.5, 1.5, 0.0, -0.4, 0.25], [4.5, -1.0, -0.3, 0.2, 0.25]])
+    states = run_filtered(c, robot, [0.0, 0.0, 0.0], [5.0, 0.0], people, 400)
+    settings = c.settings
+    r_robot = settings["obstacles"]["robot_radius"]
+    clearance = np.linalg.norm(states[:, :2] - [2.0, 0.35], axis=1) - 0.4 - r_robot
+    assert clearance.min() >= settings["obstacles"]["safety_margin"] - 1e-6
+    for j in range(len(people)):
+        t = np.arange(len(states)) * 0.02
+        pos = people[j, :2] + t[:, None] * people[j, 2:4]
+        gap = np.linalg.norm(states[:, :2] - pos, axis=1) - people[j, 4] - r_robot
+        assert gap.min() >= -1e-6
+    # The filter lets the naive policy make progress: it gets past the disc.
+    assert states[-1, 0] > 3.0
+
+
+def test_user_and_barrier_reported():
+    robot = cbfstl.Omni3()
+    goal = cbfstl.ReachGoal([3.0, 0.0], gamma0=-3.5, rate=0.3)
+    c = cbfstl.Controller(robot, barrier=goal)
+    r = c.step(0.0, [0, 0, 0], user=[-1.2, 0.0, 0.0, 0.0])
+    assert r.rows["stl"] == 1 and r.rows["fov"] >= 2
+    h = goal.evaluate(0.0, [0, 0, 0])
+    assert r.barriers["stl"] == pytest.approx(h["value"])
+    assert c.barrier is goal
+    c.barrier = None
+    assert c.step(0.02, [0, 0, 0]).rows["stl"] == 0
+
+
+BAD_STATES = [None, "abc", [1, 2], [[1, 2, 3]], [1, float("nan"), 0], [0, 0, float("inf")],
+              np.array(["a", "b", "c"]), {"x": 1}, object(), [1, 2, 3, 4], np.zeros((3, 1))]
+
+
+@pytest.mark.parametrize("state", BAD_STATES)
+def test_bad_state_is_a_value_error_naming_it(state):
+    c = cbfstl.Controller(cbfstl.Omni3())
+    with pytest.raises(ValueError, match="^state"):
+        c.step(0.0, state)
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        ({"people": np.zeros((2, 4))}, "people"),
+        ({"people": [[0, 0, 0, 0, float("nan")]]}, "people"),
+        ({"people": [[1, 1, 0, 0, -0.2]]}, "people"),
+        ({"people": "crowd"}, "people"),
+        ({"user": [1.0]}, "user"),
+        ({"user": [1.0, float("nan")]}, "user"),
+        ({"nominal": [1.0, 2.0]}, "nominal"),
+        ({"nominal": [1.0, 2.0, None]}, "nominal"),
+        ({"nominal": "go"}, "nominal"),
+    ],
+)
+def test_bad_step_arguments(kwargs, name):
+    c = cbfstl.Controller(cbfstl.Omni3())
+    with pytest.raises(ValueError, match="^" + name):
+        c.step(0.0, [0, 0, 0], **kwargs)
+    with pytest.raises(ValueError, match="^time"):
+        c.step(float("nan"), [0, 0, 0])
+
+
+def test_garbage_never_crashes():
+    rng = np.random.default_rng(5)
+    c = cbfstl.Controller(cbfstl.Omni3(), obstacles={"discs": [[1, 1, 0.5]]})
+    pool = [None, 1, -1e308, "x", b"x", [], [[]], {}, (1, 2, 3), np.zeros(0), np.zeros((0, 5)),
+            np.full(3, np.nan), np.ones(3, dtype=np.int8), np.ones(3, dtype=complex),
+            np.ones((2, 5)) * 1e300, np.ones(3, dtype=object), [1, "2", 3], slice(1)]
+    for _ in range(300):
+        args = [pool[i] for i in rng.integers(0, len(pool), size=4)]
+        try:
+            c.step(0.0, args[0], user=args[1], people=args[2], nominal=args[3])
+        except (ValueError, TypeError):
+            pass
+    r = c.step(0.0, [0, 0, 0])
+    assert np.all(np.isfinite(r.command))
+
+
+def test_bad_obstacles():
+    with pytest.raises(ValueError, match=r"^obstacles.discs: expected an \(N, 3\)"):
+        cbfstl.Controller(cbfstl.Omni3(), obstacles={"discs": [[1, 2]]})
+    with pytest.raises(ValueError, match="^obstacles.walls: unknown key"):
+        cbfstl.Controller(cbfstl.Omni3(), obstacles={"walls": []})
+    with pytest.raises(cbfstl.Error):
+        cbfstl.Controller(cbfstl.Omni3(), obstacles={"discs": [[1, 2, -1]]})

@@ -30,17 +30,22 @@ struct VaryKey {
   std::string path;
   std::vector<std::string> parts;
   YAML::Node key;
+  /// The values as the suite wrote them (checked, named in ids and messages).
   std::vector<YAML::Node> values;
+  /// The same with their relative paths made absolute, for the episodes' text.
+  std::vector<YAML::Node> absolute_values;
 };
 
 /// A scenario file of `scenarios:`.
 struct ScenarioSource {
   std::string name;
-  YAML::Node tree;
+  YAML::Node tree;           ///< as read (checked, positioned messages)
+  YAML::Node absolute_tree;  ///< with absolute paths, for the episodes' text
   YAML::Node node;
 };
 
-/// An episode being built: its tree, the node it came from (for messages).
+/// An episode being built: its tree (its own nodes: see episode_tree), the node it came from
+/// (for messages).
 struct Draft {
   Episode episode;
   YAML::Node tree;
@@ -71,6 +76,14 @@ std::string padded(long value, int width) {
   }
   return text;
 }
+
+// A deep copy of `tree` in a node pool of its own. yaml-cpp (0.7) keeps the nodes of a document
+// and of every tree that shares a node with it in one pool, merged on each insertion and freed
+// only with the last of them: episode trees built on the shared base tree made one pool that
+// grew with every episode (copied on each edit: quadratic time, and memory for all of them to
+// the end). An episode built on its own copy owns its pool, which goes with it. Copies carry
+// no position, so only trees that are no longer checked against the suite are copied.
+YAML::Node own_copy(const YAML::Node& tree) { return YAML::Clone(tree); }
 
 // Every combination of one value per key (the first key varies slowest).
 std::vector<std::vector<std::size_t>> grid(const std::vector<VaryKey>& keys) {
@@ -151,7 +164,7 @@ class SuiteLoader {
       for (const internal::SceneSource& scene : scene_sources) add_scene(scene, point, drafts);
       for (const ScenarioSource& source : scenario_sources_) {
         Draft draft;
-        draft.tree.reset(overridden(source.tree, point));
+        draft.tree.reset(overridden(own_copy(source.absolute_tree), point));
         draft.origin = source.node;
         draft.episode.parameters = {{"scenario", source.name}};
         draft.episode.id = source.name;
@@ -160,7 +173,7 @@ class SuiteLoader {
       }
       if (scene_sources.empty() && scenario_sources_.empty()) {
         Draft draft;
-        draft.tree.reset(overridden(base_tree_, point));
+        draft.tree.reset(overridden(own_copy(base_absolute_), point));
         draft.origin = base;
         finish_draft(draft, point);
         drafts.push_back(std::move(draft));
@@ -183,15 +196,14 @@ class SuiteLoader {
     std::string all;
     for (const std::size_t i : order) {
       Draft& draft = drafts[i];
-      draft.tree.reset(internal::with_absolute_paths(context_, draft.tree));
       // No wall-clock step times: an episode's summary is then the same on every run.
-      draft.tree.reset(
-          internal::set_path(draft.tree, {"sim", "record_step_time"}, YAML::Node("false")));
-      draft.tree.reset(internal::set_path(draft.tree, {"name"}, YAML::Node(draft.episode.id)));
-      draft.tree.reset(internal::set_path(draft.tree, {"description"},
-                                          YAML::Node(describe(suite.name, draft.episode))));
+      internal::assign_path(draft.tree, {"sim", "record_step_time"}, YAML::Node("false"));
+      internal::assign_path(draft.tree, {"name"}, YAML::Node(draft.episode.id));
+      internal::assign_path(draft.tree, {"description"},
+                            YAML::Node(describe(suite.name, draft.episode)));
       draft.episode.yaml = internal::yaml_text(draft.tree);
       check_episode(draft);
+      draft.tree.reset();  // its pool goes now, not with the suite
       all += draft.episode.id;
       all += '\0';
       all += draft.episode.yaml;
@@ -207,6 +219,7 @@ class SuiteLoader {
     std::vector<std::filesystem::path> chain;
     if (!base.IsDefined() || base.IsNull()) {
       base_tree_.reset(YAML::Node(YAML::NodeType::Map));
+      base_absolute_.reset(YAML::Node(YAML::NodeType::Map));
       return;
     }
     if (base.IsScalar()) {
@@ -219,6 +232,7 @@ class SuiteLoader {
     // Checked alone first, so that its own errors are named as such.
     YamlContext check = context_;
     (void)internal::read_scenario(check, base_tree_, file_name_);
+    base_absolute_.reset(own_copy(internal::with_absolute_paths(context_, base_tree_)));
   }
 
   YAML::Node read_file_tree(const YAML::Node& node, const std::string& path) {
@@ -247,6 +261,7 @@ class SuiteLoader {
     source.name = sanitize(std::filesystem::path(item.Scalar()).stem().string());
     YamlContext check = context_;
     (void)internal::read_scenario(check, source.tree, item.Scalar());
+    source.absolute_tree.reset(own_copy(internal::with_absolute_paths(context_, source.tree)));
     return source;
   }
 
@@ -272,7 +287,15 @@ class SuiteLoader {
       if (!entry.second.IsSequence() || entry.second.size() == 0) {
         context_.fail(entry.second, "vary." + key.path, "expected a non-empty list of values");
       }
-      for (const YAML::Node& value : entry.second) key.values.push_back(value);
+      for (const YAML::Node& value : entry.second) {
+        key.values.push_back(value);
+        // The value placed at its path in an empty scenario, its paths made absolute (against
+        // the suite's directory, which wrote it), and taken back out.
+        YAML::Node placed = internal::with_absolute_paths(
+            context_, internal::set_path(YAML::Node(YAML::NodeType::Map), key.parts, value));
+        for (const std::string& part : key.parts) placed.reset(internal::child(placed, part));
+        key.absolute_values.push_back(own_copy(placed));
+      }
       vary_.push_back(std::move(key));
     }
   }
@@ -298,17 +321,21 @@ class SuiteLoader {
     }
   }
 
+  // `tree` (an episode's own) with the grid point's values (copies of them, with absolute
+  // paths) merged in.
   YAML::Node overridden(const YAML::Node& tree, const std::vector<std::size_t>& point) const {
     YAML::Node out = tree;
     for (std::size_t k = 0; k < vary_.size(); ++k) {
-      out.reset(internal::merge_at(out, vary_[k].parts, vary_[k].values[point[k]]));
+      out.reset(
+          internal::merge_at(out, vary_[k].parts, own_copy(vary_[k].absolute_values[point[k]])));
     }
     return out;
   }
 
   void add_scene(const internal::SceneSource& scene, const std::vector<std::size_t>& point,
                  std::vector<Draft>& drafts) {
-    const YAML::Node settings = overridden(base_tree_, point);
+    // The settings of this point, once (the windows and every leg start from them).
+    const YAML::Node settings = overridden(own_copy(base_absolute_), point);
     // The windows depend on the settings (v_max, the barrier) only: found once per set.
     const std::string key =
         internal::yaml_text(settings) + "\n" + std::to_string(scene.legs.length) + " " +
@@ -350,8 +377,9 @@ class SuiteLoader {
         Draft draft;
         draft.guiding = true;
         draft.origin = scene.node;
-        draft.tree.reset(
-            overridden(internal::guiding_episode(settings, scene, leg, start, task), point));
+        YAML::Node tree = own_copy(settings);
+        internal::make_guiding_episode(tree, scene, leg, start, task);
+        draft.tree.reset(overridden(tree, point));
         const long rounded_degrees = std::lround(degrees) % 360;
         draft.episode.id =
             scene.name + "-d" + padded(rounded_degrees, 3) + "-t" + padded(std::lround(start), 4);
@@ -395,14 +423,19 @@ class SuiteLoader {
     return text;
   }
 
-  // Loads the episode as written (without its track files, read once per scene already) and,
-  // for a guiding episode, checks the user's detection at the start and the pre-flight check.
-  void check_episode(const Draft& draft) const {
+  // Reads the episode's tree (the text it was written to holds the same values, without its
+  // track files, read once per scene already) and, for a guiding episode, checks the user's
+  // detection at the start and the pre-flight check. The tree, not its text: writing and
+  // parsing it again was a third of the suite's loading.
+  // Called once its text is made: its tree loses the tracks here.
+  void check_episode(Draft& draft) const {
     const std::string where = "episode " + draft.episode.id + ": ";
     Scenario scenario;
     try {
-      const YAML::Node bare = internal::remove_path(draft.tree, {"pedestrians", "tracks"});
-      scenario = load_scenario_text(internal::yaml_text(bare), draft.episode.id + ".yaml");
+      const std::string name = draft.episode.id + ".yaml";
+      YamlContext context(name);
+      internal::erase_path(draft.tree, {"pedestrians", "tracks"});
+      scenario = internal::read_scenario(context, draft.tree, name);
     } catch (const Error& e) {
       context_.fail_at(draft.origin, where + e.what());
     }
@@ -423,7 +456,8 @@ class SuiteLoader {
   std::string file_name_;
   std::filesystem::path directory_;
   YamlContext context_;
-  YAML::Node base_tree_;
+  YAML::Node base_tree_;      ///< as read (checked, positioned messages)
+  YAML::Node base_absolute_;  ///< with absolute paths, in its own pool (own_copy)
   std::vector<ScenarioSource> scenario_sources_;
   std::vector<VaryKey> vary_;
   std::map<std::string, internal::GuidingTask> tasks_;

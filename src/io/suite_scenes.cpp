@@ -118,8 +118,9 @@ GuidingTask guiding_task(const YAML::Node& settings, const GuidingLegSettings& l
   SceneSource no_scene;
   no_scene.legs = legs;
   GuidingTask task{.reach_deadline = 1.0, .guide_end = 2.0, .user_reach = 1.0, .duration = 3.0};
-  const Scenario scenario = load_scenario_text(
-      yaml_text(guiding_episode(settings, no_scene, leg, 0.0, task)), "guiding task");
+  YAML::Node tree = YAML::Clone(settings);
+  make_guiding_episode(tree, no_scene, leg, 0.0, task);
+  const Scenario scenario = load_scenario_text(yaml_text(tree), "guiding task");
   task.user_reach = scenario.user.detection.range;
   const double v_max = scenario.barrier.max_speed;
   const auto shortest = [&](const char* place_name, const Eigen::Vector2d& from, double distance) {
@@ -175,8 +176,8 @@ std::string guiding_specification(const GuidingTask& task, const GuidingLegSetti
   return text;
 }
 
-YAML::Node guiding_episode(const YAML::Node& settings, const SceneSource& scene,
-                           const GuidingLeg& leg, double start_time, const GuidingTask& task) {
+void make_guiding_episode(YAML::Node& tree, const SceneSource& scene, const GuidingLeg& leg,
+                          double start_time, const GuidingTask& task) {
   YAML::Node places = map_of(
       {{"LegStart", place(leg.start, leg.direction)}, {"LegGoal", place(leg.goal, leg.direction)}});
   YAML::Node world = map_of({{"places", places}});
@@ -190,15 +191,17 @@ YAML::Node guiding_episode(const YAML::Node& settings, const SceneSource& scene,
     box.push_back(point_list({lo.x(), hi.y()}));
     world.force_insert(YAML::Node("regions"), map_of({{"SceneExtent", box}}));
   }
-  YAML::Node tree = set_path(settings, {"world"}, world);
-  tree.reset(set_path(tree, {"robot", "initial"},
-                      point_list({leg.robot.x(), leg.robot.y(), leg.robot.z()})));
+  assign_path(tree, {"world"}, world);
+  assign_path(tree, {"robot", "initial"},
+              point_list({leg.robot.x(), leg.robot.y(), leg.robot.z()}));
   // The user stands in the follower's slot (the loader's default), within detection range.
-  tree.reset(remove_path(tree, {"user", "initial"}));
+  erase_path(tree, {"user", "initial"});
 
-  YAML::Node pedestrians =
-      remove_path(remove_path(child(tree, "pedestrians"), {"scripted"}), {"tracks"});
-  if (!pedestrians.IsMap()) pedestrians.reset(YAML::Node(YAML::NodeType::Map));
+  erase_path(tree, {"pedestrians", "scripted"});
+  erase_path(tree, {"pedestrians", "tracks"});
+  if (!child(tree, "pedestrians").IsMap()) {
+    assign_path(tree, {"pedestrians"}, YAML::Node(YAML::NodeType::Map));
+  }
   if (!scene.file.empty()) {
     YAML::Node source = map_of({{"file", YAML::Node(scene.file.string())},
                                 {"frame_period", number_node(scene.tracks.frame_period)},
@@ -213,20 +216,17 @@ YAML::Node guiding_episode(const YAML::Node& settings, const SceneSource& scene,
     }
     YAML::Node list(YAML::NodeType::Sequence);
     list.push_back(source);
-    pedestrians.force_insert(YAML::Node("tracks"), list);
+    assign_path(tree, {"pedestrians", "tracks"}, list);
   }
-  tree.reset(set_path(tree, {"pedestrians"}, pedestrians));
 
-  YAML::Node specification =
-      remove_path(remove_path(child(tree, "specification"), {"text"}), {"file"});
-  specification.reset(
-      set_path(specification, {"text"}, YAML::Node(guiding_specification(task, scene.legs))));
-  tree.reset(set_path(tree, {"specification"}, specification));
+  erase_path(tree, {"specification", "text"});
+  erase_path(tree, {"specification", "file"});
+  assign_path(tree, {"specification", "text"}, YAML::Node(guiding_specification(task, scene.legs)));
   // The guiding phase: from the leg start reached (task 1) to the leg goal reached (task 2).
-  tree.reset(set_path(tree, {"metrics", "guiding"},
-                      map_of({{"from", map_of({{"task", YAML::Node("1")}})},
-                              {"to", map_of({{"task", YAML::Node("2")}})}})));
-  return set_path(tree, {"sim", "duration"}, number_node(task.duration));
+  assign_path(tree, {"metrics", "guiding"},
+              map_of({{"from", map_of({{"task", YAML::Node("1")}})},
+                      {"to", map_of({{"task", YAML::Node("2")}})}}));
+  assign_path(tree, {"sim", "duration"}, number_node(task.duration));
 }
 
 }  // namespace cbfstl::io::internal

@@ -55,12 +55,11 @@ struct GuidingTask {
 [[nodiscard]] std::string guiding_specification(const GuidingTask& task,
                                                 const GuidingLegSettings& legs);
 
-/// `settings` turned into the episode of `leg` starting at file time `start_time` [s]: world
-/// (the leg's places, the extent as region SceneExtent), robot start, user in the follower's
-/// slot, the scene's tracks cut to the episode, the specification, its guiding phase, the
-/// duration.
-[[nodiscard]] YAML::Node guiding_episode(const YAML::Node& settings, const SceneSource& scene,
-                                         const GuidingLeg& leg, double start_time,
-                                         const GuidingTask& task);
+/// `tree` (the settings, a tree of its own: see assign_path) turned, in place, into the
+/// episode of `leg` starting at file time `start_time` [s]: world (the leg's places, the
+/// extent as region SceneExtent), robot start, user in the follower's slot, the scene's tracks
+/// cut to the episode, the specification, its guiding phase, the duration.
+void make_guiding_episode(YAML::Node& tree, const SceneSource& scene, const GuidingLeg& leg,
+                          double start_time, const GuidingTask& task);
 
 }  // namespace cbfstl::io::internal

@@ -72,6 +72,29 @@ YAML::Node remove_path(const YAML::Node& tree, const std::vector<std::string>& p
   return out;
 }
 
+void assign_path(YAML::Node& tree, const std::vector<std::string>& path, const YAML::Node& value) {
+  if (path.empty()) {
+    tree = value;
+    return;
+  }
+  if (!tree.IsMap()) tree = YAML::Node(YAML::NodeType::Map);
+  YAML::Node node = tree;  // a handle: reset() moves it, assignment writes through it
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    if (!node[path[i]].IsMap()) node[path[i]] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[path[i]]);
+  }
+  node[path.back()] = value;
+}
+
+void erase_path(YAML::Node& tree, const std::vector<std::string>& path) {
+  YAML::Node node = tree;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    if (!node.IsMap() || !child(node, path[i]).IsDefined()) return;
+    node.reset(node[path[i]]);
+  }
+  if (!path.empty() && node.IsMap()) node.remove(path.back());
+}
+
 YAML::Node merge_at(const YAML::Node& tree, const std::vector<std::string>& path,
                     const YAML::Node& value) {
   // The override as a nested map {a: {b: {c: value}}}, merged like an extends variant.

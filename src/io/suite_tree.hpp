@@ -27,6 +27,14 @@ namespace cbfstl::io::internal {
 /// `tree` without the key at `path` (unchanged when absent).
 [[nodiscard]] YAML::Node remove_path(const YAML::Node& tree, const std::vector<std::string>& path);
 
+/// The same edits made on `tree` itself, for a tree no other holds a node of (an episode's
+/// copy, YAML::Clone): no new maps along the path, so no node pool is merged (yaml-cpp merges
+/// the pools of both sides on every insertion of a node into a new map). `value` is copied in
+/// (assign_path); missing maps on the way are created, a non-map on the way is replaced.
+void assign_path(YAML::Node& tree, const std::vector<std::string>& path, const YAML::Node& value);
+/// Removes the key at `path` from `tree` itself (nothing when absent).
+void erase_path(YAML::Node& tree, const std::vector<std::string>& path);
+
 /// `tree` with `value` merged in at `path` the way `extends:` merges a variant
 /// (merge_documents: maps merge key by key, anything else replaces).
 [[nodiscard]] YAML::Node merge_at(const YAML::Node& tree, const std::vector<std::string>& path,

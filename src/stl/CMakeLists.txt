@@ -10,7 +10,6 @@ cbfstl_add_module(stl
     trace.cpp
     trace_csv.cpp
     vocabulary.cpp
-    window.cpp
     barrier.cpp
     barrier_compile.cpp
     barrier_settings.cpp

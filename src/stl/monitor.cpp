@@ -48,57 +48,27 @@ struct Values {
   [[nodiscard]] double at(std::size_t i) const { return is_constant ? constant : data[i]; }
 };
 
-// Sliding min/max with the window bounds found on the fly (no index arrays): lo and hi
-// only move forward, each sample enters and leaves the deque once.
-template <bool kMax, bool kPast>
-void sliding_extreme(std::span<const double> t, const double* v, const TimeInterval& w, double* out,
-                     Ring<long>& deque) {
-  const long n = static_cast<long>(t.size());
-  const double empty = kMax ? kMinusInf : kPlusInf;
-  deque.restart(0);
-  long lo = 0;
-  long hi = -1;
-  for (long i = 0; i < n; ++i) {
-    const double ti = t[static_cast<std::size_t>(i)];
-    const double from = kPast ? ti - w.upper - kTimeTolerance : ti + w.lower - kTimeTolerance;
-    const double to = kPast ? ti - w.lower + kTimeTolerance : ti + w.upper + kTimeTolerance;
-    const long last = kPast ? i : n - 1;
-    while (hi < last && t[static_cast<std::size_t>(hi + 1)] <= to) {
-      ++hi;
-      const double x = v[hi];
-      while (!deque.empty()) {
-        const double back = v[deque.back()];
-        if (kMax ? back > x : back < x) break;
-        deque.pop_back();
-      }
-      deque.push_back(hi);
-    }
-    if (!kPast) lo = std::max(lo, i);
-    while (lo < (kPast ? i : n) && t[static_cast<std::size_t>(lo)] < from) ++lo;
-    while (!deque.empty() && deque.front() < lo) deque.pop_front();
-    out[i] = deque.empty() ? empty : v[deque.front()];
-  }
-}
-
 }  // namespace
 
 struct OfflineMonitor::Workspace {
   Formula formula;
   std::size_t n = 0;
-  std::vector<std::vector<double>> buffers;
+  std::vector<internal::SampleBuffer> buffers;
   std::vector<int> free_buffers;
   Ring<long> deque;
+  internal::UntilSinceScratch until_since_scratch;
   const Trace* trace = nullptr;
   int result = -1;  // buffer of the last evaluate()
 
   int acquire() {
     if (free_buffers.empty()) {
       buffers.emplace_back();
+      free_buffers.reserve(buffers.size());  // evaluate() refills it without allocating
       free_buffers.push_back(static_cast<int>(buffers.size()) - 1);
     }
     const int b = free_buffers.back();
     free_buffers.pop_back();
-    buffers[static_cast<std::size_t>(b)].resize(n);
+    buffers[static_cast<std::size_t>(b)].reserve(n);
     return b;
   }
   void release(int b) {
@@ -268,25 +238,28 @@ struct OfflineMonitor::Workspace {
       case FormulaOp::kEventually:
       case FormulaOp::kHistorically:
       case FormulaOp::kOnce: {
+        // Future windows overwrite their operand in place (one trace-length buffer fewer to
+        // fault in); past windows need a buffer of their own.
+        const bool future = f.op == FormulaOp::kAlways || f.op == FormulaOp::kEventually;
         const int a = formula_signal(f.children[0]);
-        const int r = acquire();
-        const double* v = data(a);
+        const int r = future ? a : acquire();
+        double* v = data(a);
         double* out = data(r);
         switch (f.op) {
           case FormulaOp::kAlways:
-            sliding_extreme<false, false>(times, v, f.interval, out, deque);
+            internal::sliding_extreme<false, false>(times, v, f.interval, out, deque);
             break;
           case FormulaOp::kEventually:
-            sliding_extreme<true, false>(times, v, f.interval, out, deque);
+            internal::sliding_extreme<true, false>(times, v, f.interval, out, deque);
             break;
           case FormulaOp::kHistorically:
-            sliding_extreme<false, true>(times, v, f.interval, out, deque);
+            internal::sliding_extreme<false, true>(times, v, f.interval, out, deque);
             break;
           default:
-            sliding_extreme<true, true>(times, v, f.interval, out, deque);
+            internal::sliding_extreme<true, true>(times, v, f.interval, out, deque);
             break;
         }
-        release(a);
+        if (!future) release(a);
         return r;
       }
       case FormulaOp::kUntil:
@@ -297,35 +270,18 @@ struct OfflineMonitor::Workspace {
   }
 
   int until_since(const Formula& f) {
-    const auto times = trace->times();
-    const bool until = f.op == FormulaOp::kUntil;
-    const int phi_buffer = formula_signal(f.children[0]);
-    const int psi_buffer = formula_signal(f.children[1]);
-    const std::span<const double> phi(data(phi_buffer), n);
-    const std::span<const double> psi(data(psi_buffer), n);
-    const auto w =
-        until ? internal::future_windows(times, f.interval.lower, f.interval.upper, kTimeTolerance)
-              : internal::past_windows(times, f.interval.lower, f.interval.upper, kTimeTolerance);
+    const int phi = formula_signal(f.children[0]);
+    const int psi = formula_signal(f.children[1]);
     const int r = acquire();
-    const std::span<double> out(data(r), n);
-    if (until) {
-      internal::sliding_monoid<internal::UntilMonoid>(psi, phi, w, out);
+    if (f.op == FormulaOp::kUntil) {
+      internal::until_since<false>(trace->times(), data(psi), data(phi), f.interval, data(r),
+                                   until_since_scratch);
     } else {
-      internal::sliding_monoid<internal::SinceMonoid>(psi, phi, w, out);
+      internal::until_since<true>(trace->times(), data(psi), data(phi), f.interval, data(r),
+                                  until_since_scratch);
     }
-    // Until: also min of phi over [i, lo_i - 1]; since: over [hi_i + 1, i].
-    internal::IndexWindows side;
-    side.lo.resize(n);
-    side.hi.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      side.lo[i] = until ? static_cast<long>(i) : w.hi[i] + 1;
-      side.hi[i] = until ? w.lo[i] - 1 : static_cast<long>(i);
-    }
-    std::vector<double> side_min(n);
-    internal::sliding_extreme<false>(phi, side, kPlusInf, side_min);
-    for (std::size_t i = 0; i < n; ++i) out[i] = std::min(out[i], side_min[i]);
-    release(phi_buffer);
-    release(psi_buffer);
+    release(phi);
+    release(psi);
     return r;
   }
 };
@@ -352,8 +308,8 @@ std::span<const double> OfflineMonitor::evaluate(const Trace& trace) {
 }
 
 std::vector<double> OfflineMonitor::evaluate_and_take(const Trace& trace) {
-  (void)evaluate(trace);
-  return std::move(workspace_->buffers[static_cast<std::size_t>(workspace_->result)]);
+  const std::span<const double> rho = evaluate(trace);
+  return std::vector<double>(rho.begin(), rho.end());
 }
 
 Formula bind(const Formula& f, const std::vector<std::string>& columns, const Specification* spec) {

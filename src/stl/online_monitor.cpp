@@ -70,28 +70,31 @@ struct OnlineMonitor::State {
     return static_cast<int>(nodes.size()) - 1;
   }
 
-  // True once every child sample in [.., t_i + b] is final.
+  // True once every child sample in [.., t_i + b] is final. Windows as in the offline
+  // monitor (internal::WindowCursor): on time differences, with window_tolerance(t_i).
   bool future_ready(long i, long kids_done, double upper, bool at_end) const {
     if (at_end && kids_done == seen) return true;
     if (kids_done == 0) return false;
     const long probe = std::min(kids_done, seen - 1);
-    return times[probe] > times[i] + upper + kTimeTolerance;
+    return times[probe] - times[i] > upper + window_tolerance(times[i]);
   }
 
   void advance_future_window(Node& n, long i) {
     const TimeInterval& w = n.formula->interval;
     const double ti = times[i];
+    const double e = window_tolerance(ti);
     n.lo = std::max(n.lo, i);
-    while (n.lo < seen && times[n.lo] < ti + w.lower - kTimeTolerance) ++n.lo;
+    while (n.lo < seen && times[n.lo] - ti < w.lower - e) ++n.lo;
     n.hi = std::max(n.hi, i);
-    while (n.hi + 1 < seen && times[n.hi + 1] <= ti + w.upper + kTimeTolerance) ++n.hi;
+    while (n.hi + 1 < seen && times[n.hi + 1] - ti <= w.upper + e) ++n.hi;
   }
 
   void advance_past_window(Node& n, long i) {
     const TimeInterval& w = n.formula->interval;
     const double ti = times[i];
-    while (n.lo < i && times[n.lo] < ti - w.upper - kTimeTolerance) ++n.lo;
-    while (n.hi + 1 <= i && times[n.hi + 1] <= ti - w.lower + kTimeTolerance) ++n.hi;
+    const double e = window_tolerance(ti);
+    while (n.lo < i && ti - times[n.lo] > w.upper + e) ++n.lo;
+    while (n.hi + 1 <= i && ti - times[n.hi + 1] >= w.lower - e) ++n.hi;
   }
 
   double atom(const Formula& f, std::span<const double> sample) const {

@@ -57,14 +57,20 @@ double value(const Expression& e, const Trace& trace, std::size_t i) {
   return std::nan("");
 }
 
+// The documented membership rule, written out: on time differences, with the tolerance of
+// the anchor time t_i (kTimeTolerance + |t_i| * 2^-50).
+double tolerance_at(double t) { return kTolerance + std::abs(t) * 0x1p-50; }
+
 bool in_future_window(const Trace& trace, std::size_t i, std::size_t j, const TimeInterval& w) {
   const auto t = trace.times();
-  return j >= i && t[j] >= t[i] + w.lower - kTolerance && t[j] <= t[i] + w.upper + kTolerance;
+  const double e = tolerance_at(t[i]);
+  return j >= i && t[j] - t[i] >= w.lower - e && t[j] - t[i] <= w.upper + e;
 }
 
 bool in_past_window(const Trace& trace, std::size_t i, std::size_t j, const TimeInterval& w) {
   const auto t = trace.times();
-  return j <= i && t[j] >= t[i] - w.upper - kTolerance && t[j] <= t[i] - w.lower + kTolerance;
+  const double e = tolerance_at(t[i]);
+  return j <= i && t[i] - t[j] >= w.lower - e && t[i] - t[j] <= w.upper + e;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "cbfstl/stl/monitor.hpp"
 #include "cbfstl/stl/parser.hpp"
@@ -113,6 +114,46 @@ TEST(StlMonitor, WindowEdgesToleratePrintedSampleTimes) {
   EXPECT_EQ(rho("always[0,0.3] x", trace)[0], -1);
   EXPECT_EQ(rho("eventually[0.3,0.3] -x", trace)[0], 1);
   EXPECT_EQ(rho("once[0.3,0.3] x", trace)[3], 5);
+}
+
+// Times as a CSV holds them: the double nearest to the decimal text.
+double decimal(const std::string& text) { return std::stod(text); }
+
+TEST(StlMonitor, EpochTimestampsGiveTheVerdictsOfTimesFromZero) {
+  // Issue 15 item 13a: at 1.7e9 s a double's spacing is 2.4e-7 s, so t_i + 0.3 no longer
+  // lands on the sample 0.3 s later. The window [0.2, 0.3] of t_0 holds x = 3 and x = 1.
+  const Trace epoch({"x"},
+                    {decimal("1700000000.1"), decimal("1700000000.2"), decimal("1700000000.3"),
+                     decimal("1700000000.4")},
+                    {{3, 3, 3, 1}});
+  EXPECT_EQ(rho("always[0.2,0.3](x > 2)", epoch)[0], -1);
+  EXPECT_EQ(rho("eventually[0.3,0.3](x < 2)", epoch)[0], 1);
+  EXPECT_EQ(rho("once[0.3,0.3](x > 2)", epoch)[3], 1);
+  EXPECT_EQ(rho("historically[0.1,0.3](x > 2)", epoch)[3], 1);
+}
+
+TEST(StlMonitor, ShiftingTheTimesToAnEpochChangesNothing) {
+  // The same 0.1 s grid from 0 and from 1.7e9 s: every window must hold the same samples.
+  constexpr int kSamples = 60;
+  std::vector<double> from_zero;
+  std::vector<double> from_epoch;
+  std::vector<double> x;
+  std::vector<double> y;
+  for (int k = 0; k < kSamples; ++k) {
+    const std::string tenths = std::to_string(k / 10) + "." + std::to_string(k % 10);
+    from_zero.push_back(decimal(tenths));
+    from_epoch.push_back(decimal("170000000" + tenths));  // 1700000000.0, ..., 1700000005.9
+    x.push_back(std::sin(0.7 * k));
+    y.push_back(std::cos(0.3 * k));
+  }
+  const Trace zero({"x", "y"}, from_zero, {x, y});
+  const Trace epoch({"x", "y"}, from_epoch, {x, y});
+  for (const char* spec :
+       {"always[0.2,0.3](x > 0)", "eventually[0.1,0.5] x", "historically[0.3,0.7] y",
+        "once[0.2,0.2] x", "x until[0.3,0.6] y", "x since[0.1,0.4] y", "x until y",
+        "always[0,1](x > 0 -> eventually[0.2,0.4] y > 0)"}) {
+    EXPECT_EQ(rho(spec, epoch), rho(spec, zero)) << spec;
+  }
 }
 
 TEST(StlMonitor, TiesAndInfinities) {

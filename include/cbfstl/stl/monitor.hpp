@@ -19,6 +19,15 @@ namespace cbfstl::stl {
 /// in a window [t + a, t + b]: sample times read from text (0.1 * k) are rarely exact.
 inline constexpr double kTimeTolerance = 1e-9;
 
+/// The tolerance [s] of the windows anchored at sample time t: kTimeTolerance, plus
+/// |t| * 2^-50 (about four units in the last place of t) so that it stays wider than the
+/// rounding of the times themselves where a double cannot resolve 1e-9 s (|t| > ~1e6 s,
+/// e.g. epoch timestamps, whose ulp is 2.4e-7 s). Membership is decided on differences:
+/// t_j is in the future window [a, b] of t_i iff a - e <= t_j - t_i <= b + e.
+[[nodiscard]] constexpr double window_tolerance(double t) noexcept {
+  return kTimeTolerance + (t < 0 ? -t : t) * 0x1p-50;
+}
+
 /// Resolves every signal of f to a column index of `columns`. Throws cbfstl::Error for an
 /// unknown signal, naming it and the nearest column (positioned in `spec` when given).
 [[nodiscard]] Formula bind(const Formula& f, const std::vector<std::string>& columns,
@@ -47,8 +56,7 @@ class OfflineMonitor {
   /// order. The span refers to the workspace and is valid until the next call.
   std::span<const double> evaluate(const Trace& trace);
 
-  /// The same, handing the result's storage over to the caller (saves a copy of the signal;
-  /// the workspace regrows that buffer on the next call).
+  /// The same, copied into a vector of the caller's.
   [[nodiscard]] std::vector<double> evaluate_and_take(const Trace& trace);
 
  private:

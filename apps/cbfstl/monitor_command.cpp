@@ -3,9 +3,11 @@
 #include <fmt/core.h>
 #include <fmt/os.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -27,8 +29,9 @@ struct MonitorOptions {
   std::optional<double> at;
 };
 
-// --spec is a file when one exists at that path; otherwise the text itself, unless it looks
-// like a path (then a missing file is the likelier mistake).
+// --spec names a file when a regular file exists at that path, or when it ends in `.stl`
+// (then a missing file is reported); anything else is the formula text itself, `/` and all
+// (`x / 2 > 0`, `dist(robot, Home) / 3 < 1`). docs/specification.md states the rule.
 stl::Specification load_specification(const std::string& argument,
                                       const stl::Vocabulary& vocabulary) {
   std::error_code ec;
@@ -39,9 +42,10 @@ stl::Specification load_specification(const std::string& argument,
     text << in.rdbuf();
     return stl::parse_specification(text.str(), vocabulary, argument);
   }
-  const bool looks_like_path = argument.find('/') != std::string::npos ||
-                               (argument.size() > 4 && argument.ends_with(".stl"));
-  if (looks_like_path) throw Error(argument + ": no such specification file");
+  if (argument.ends_with(".stl")) {
+    throw Error("--spec " + argument + ": no such specification file (an argument ending in .stl " +
+                "is a file name)");
+  }
   return stl::parse_specification(argument, vocabulary);
 }
 
@@ -72,23 +76,51 @@ std::size_t start_index(const stl::Trace& trace, const std::optional<double>& at
 
 const char* verdict(double rho) { return rho > 0 ? "satisfied" : "violated"; }
 
+// The robustness signal of the whole formula, and of each top-level conjunct when there
+// are several. The formula's signal is the conjuncts' min (the semantics of `and`, exact in
+// floating point), so each conjunct is evaluated once and the whole formula not again.
+struct Signals {
+  std::vector<double> whole;
+  std::vector<double> at_first;  // each conjunct's robustness at the reported sample
+};
+
+Signals evaluate(const stl::Specification& spec, const stl::Trace& trace, std::size_t first,
+                 bool whole_signal) {
+  Signals out;
+  const auto conjuncts = stl::top_level_conjuncts(spec.formula);
+  if (conjuncts.size() <= 1) {
+    stl::OfflineMonitor monitor(spec.formula, trace.names(), &spec);
+    const auto rho = monitor.evaluate(trace);
+    if (whole_signal) out.whole.assign(rho.begin(), rho.end());
+    out.at_first.push_back(rho[first]);
+    return out;
+  }
+  if (whole_signal) out.whole.assign(trace.size(), std::numeric_limits<double>::infinity());
+  for (const stl::Formula* conjunct : conjuncts) {
+    stl::OfflineMonitor monitor(*conjunct, trace.names(), &spec);
+    const auto rho = monitor.evaluate(trace);
+    out.at_first.push_back(rho[first]);
+    if (whole_signal) {
+      for (std::size_t i = 0; i < rho.size(); ++i) out.whole[i] = std::min(out.whole[i], rho[i]);
+    }
+  }
+  return out;
+}
+
 int run_monitor(const MonitorOptions& options) {
   const stl::Specification spec = specification_for(options);
   const stl::Trace trace = stl::read_trace_csv(options.trace);
   if (trace.empty()) throw Error(options.trace + ": the trace has no samples");
-  stl::OfflineMonitor monitor(spec.formula, trace.names(), &spec);
-  const std::vector<double> rho = [&] {
-    const auto signal = monitor.evaluate(trace);
-    return std::vector<double>(signal.begin(), signal.end());
-  }();
-
   const std::size_t first = start_index(trace, options.at);
-  fmt::print("robustness at t = {}: {} ({})\n", trace.times()[first], rho[first],
-             verdict(rho[first]));
+  const Signals signals = evaluate(spec, trace, first, !options.signal.empty());
+  const double rho_first = *std::min_element(signals.at_first.begin(), signals.at_first.end());
+
+  fmt::print("robustness at t = {}: {} ({})\n", trace.times()[first], rho_first,
+             verdict(rho_first));
   const auto conjuncts = stl::top_level_conjuncts(spec.formula);
   if (conjuncts.size() > 1) {
     for (std::size_t k = 0; k < conjuncts.size(); ++k) {
-      const double r = stl::OfflineMonitor(*conjuncts[k], trace.names()).evaluate(trace)[first];
+      const double r = signals.at_first[k];
       fmt::print("  conjunct {}: {} ({}): {}\n", k + 1, r, verdict(r),
                  spec.text_of(conjuncts[k]->where));
     }
@@ -98,14 +130,14 @@ int run_monitor(const MonitorOptions& options) {
                                                         &std::fclose);
     if (!out) throw Error(options.signal + ": cannot write the robustness signal");
     fmt::print(out.get(), "time,robustness\n");
-    for (std::size_t i = 0; i < rho.size(); ++i) {
-      fmt::print(out.get(), "{},{}\n", trace.times()[i], rho[i]);
+    for (std::size_t i = 0; i < signals.whole.size(); ++i) {
+      fmt::print(out.get(), "{},{}\n", trace.times()[i], signals.whole[i]);
     }
     if (std::fflush(out.get()) != 0) {
       throw Error(options.signal + ": cannot write the robustness signal");
     }
   }
-  return rho[first] > 0 ? 0 : 1;
+  return rho_first > 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -118,7 +150,8 @@ void add_monitor_command(CLI::App& app, int& exit_code) {
                          "(robustness at the first sample, or at --at, > 0), 1 = violated, "
                          "2 = error.");
   command->add_option("--spec", options->spec,
-                      "Specification: a file, or the text itself (docs/specification.md); "
+                      "Specification: a file (when one exists at that path, or the argument "
+                      "ends in .stl), else the formula text itself (docs/specification.md); "
                       "default: the --scenario's specification");
   command
       ->add_option("--scenario", options->scenario,

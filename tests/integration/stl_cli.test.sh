@@ -51,6 +51,33 @@ printf '# speed\nlet moving = robot.x >= 0;\nalways moving\n' >"$work/spec.stl"
 run 1 monitor --spec "$work/spec.stl" --trace "$work/trace.csv"
 expect_in "$out" "robustness at t = 0: 0 (violated)" "stdout"
 
+# A formula with '/' is text, not a path (issue 15 item 13d): x / 2 - 0.25 at t = 0 is 0.25.
+run 0 monitor --spec 'x / 2 >= 0.25' --trace "$work/trace.csv"
+expect_in "$out" "robustness at t = 0: 0.25 (satisfied)" "stdout"
+run 0 monitor --spec 'eventually[0,1](x/2 > 0) and robot.x/1 >= -1' --trace "$work/trace.csv"
+expect_in "$out" "conjunct 1: 1 (satisfied)" "stdout"
+# ... and an argument ending in .stl is a file name, even without a '/'.
+run 2 monitor --spec 'missing.stl' --trace "$work/trace.csv"
+expect_in "$err" "--spec missing.stl: no such specification file" "stderr"
+
+# The whole signal of a conjunction is the conjuncts' min, row by row: G x > 0 is -1 at
+# 0, 0.5, 1.0 and 3 at 1.5; G robot.x <= 2 is 0.5 everywhere; min: -1, -1, -1, 0.5.
+run 1 monitor --spec 'always x > 0 and always robot.x <= 2' --trace "$work/trace.csv" \
+  --signal "$work/rho2.csv"
+[ "$(sed -n 2p "$work/rho2.csv")" = "0,-1" ] || fail "and row 1: $(sed -n 2p "$work/rho2.csv")"
+[ "$(sed -n 5p "$work/rho2.csv")" = "1.5,0.5" ] || fail "and row 4: $(sed -n 5p "$work/rho2.csv")"
+
+# Epoch timestamps (issue 15 item 13a): the window [0.2, 0.3] of t_0 holds x = 3 and x = 1.
+printf 'time,x\n1700000000.1,3\n1700000000.2,3\n1700000000.3,3\n1700000000.4,1\n' \
+  >"$work/epoch.csv"
+run 1 monitor --spec 'always[0.2,0.3](x > 2)' --trace "$work/epoch.csv"
+expect_in "$out" "robustness at t = 1700000000.1: -1 (violated)" "stdout"
+
+# RTAMT operators left out say what to write instead (item 13e).
+run 2 monitor --spec 'x > 0 iff robot.x > 0' --trace "$work/trace.csv"
+expect_in "$err" "the RTAMT operator 'a iff b' is not supported; write (a -> b) and (b -> a)" \
+  "stderr"
+
 # Errors: exit 2 with a message on stderr.
 run 2 monitor --spec 'always[0, 1 x > 0' --trace "$work/trace.csv"
 expect_in "$err" "cbfstl monitor: error: spec:1:13: expected ']' after the time bound, found 'x'" "stderr"

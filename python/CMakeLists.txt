@@ -51,9 +51,15 @@ add_custom_target(cbfstl_python_files ALL DEPENDS ${_copied})
 add_dependencies(cbfstl_python cbfstl_python_files)
 
 # cmake --install: the package into CBFSTL_PYTHON_INSTALL_DIR (relative to the prefix).
+# Debian's python reads PREFIX/lib/python3.X/dist-packages (for the default prefix /usr/local),
+# others PREFIX/lib/python3.X/site-packages.
+set(_site site-packages)
+if(Python3_SITEARCH MATCHES "dist-packages$")
+  set(_site dist-packages)
+endif()
 set(CBFSTL_PYTHON_INSTALL_DIR
-    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
-    CACHE STRING "Where cmake --install puts the Python package cbfstl")
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${_site}"
+    CACHE STRING "Where cmake --install puts the Python package cbfstl (relative to the prefix)")
 install(TARGETS cbfstl_python LIBRARY DESTINATION ${CBFSTL_PYTHON_INSTALL_DIR}/cbfstl
         COMPONENT python)
 install(FILES ${_package_files} DESTINATION ${CBFSTL_PYTHON_INSTALL_DIR}/cbfstl COMPONENT python)
@@ -64,5 +70,5 @@ if(CBFSTL_BUILD_TESTS)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 900
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};CBFSTL_SOURCE_DIR=${_source_dir};MPLBACKEND=Agg")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};CBFSTL_SOURCE_DIR=${_source_dir};CBFSTL_BINARY_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg")
 endif()

@@ -128,3 +128,26 @@ def test_barrier_settings_errors():
     with pytest.raises(cbfstl.Error, match=r"^barrier.policy = fast: expected one of anytime, lindemann"):
         cbfstl.Barrier(spec, policy="fast")
     assert cbfstl.Barrier(spec, policy="lindemann").settings["policy"] == "lindemann"
+
+
+def test_stub_names_every_public_name(source_dir):
+    # The .pyi stub and the package agree: every public name is declared, with its methods.
+    import ast
+
+    stub = ast.parse((source_dir / "python" / "cbfstl" / "__init__.pyi").read_text())
+    declared = {}
+    for node in stub.body:
+        if isinstance(node, ast.ClassDef):
+            declared[node.name] = {n.name for n in node.body if isinstance(n, ast.FunctionDef)} | {
+                n.target.id for n in node.body if isinstance(n, ast.AnnAssign)}
+        elif isinstance(node, ast.FunctionDef):
+            declared[node.name] = set()
+    for name in cbfstl.__all__:
+        if name == "__version__":
+            continue
+        assert name in declared, name
+        obj = getattr(cbfstl, name)
+        if isinstance(obj, type) and not issubclass(obj, BaseException):
+            public = {m for m in vars(obj) if not m.startswith("_")}
+            assert public <= declared[name], (name, public - declared[name])
+        assert obj.__doc__, name

@@ -209,6 +209,44 @@ py::list active_list(const control::StepResult& r) {
   return list;
 }
 
+py::array_t<double> matrix_array(const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  py::array_t<double> array(
+      {static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
+  auto out = array.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out(i, j) = m(i, j);
+  }
+  return array;
+}
+
+// The last step's QP (min 1/2 u'Hu + f'u s.t. A u >= b, lower <= u <= upper,
+// ||C_k u + c_k|| <= d_k) and the controller's answer, as numpy arrays.
+py::dict last_qp(const control::Controller& c) {
+  const qp::Problem& p = c.last_problem();
+  const int n = p.num_variables();
+  const int rows = p.num_rows();
+  py::dict d;
+  d["H"] = matrix_array(p.H);
+  d["f"] = copy_array(p.f.data(), static_cast<std::size_t>(n));
+  d["A"] = matrix_array(p.A.topRows(rows));
+  d["b"] = copy_array(p.b.data(), static_cast<std::size_t>(rows));
+  d["lower"] = copy_array(p.lower.data(), static_cast<std::size_t>(n));
+  d["upper"] = copy_array(p.upper.data(), static_cast<std::size_t>(n));
+  py::list cones;
+  for (int k = 0; k < p.num_cones(); ++k) {
+    const qp::Cone& cone = p.cones[static_cast<std::size_t>(k)];
+    cones.append(py::make_tuple(matrix_array(cone.C),
+                                copy_array(cone.c.data(), static_cast<std::size_t>(cone.c.size())),
+                                cone.d));
+  }
+  d["cones"] = cones;
+  const qp::Result& r = c.last_qp_result();
+  d["u"] = copy_array(r.u.data(), static_cast<std::size_t>(r.u.size()));
+  d["status"] = std::string(qp::to_string(r.status));
+  d["objective"] = r.objective;
+  return d;
+}
+
 template <class Model, class Settings>
 py::class_<Model, model::RobotModel, std::shared_ptr<Model>> bind_model(py::module_& m,
                                                                         const char* name,
@@ -402,6 +440,12 @@ void bind_controller(py::module_& m) {
       .def_property_readonly(
           "reachable_speed", [](const PyController& c) { return c.controller().reachable_speed(); },
           "The planar speed the robot can reach: min(max_speed, what the wheels allow) [m/s].")
+      .def(
+          "last_qp", [](const PyController& c) { return last_qp(c.controller()); },
+          "The last step's QP, min 1/2 u'Hu + f'u s.t. A u >= b, lower <= u <= upper, "
+          "||C_k u + c_k|| <= d_k over u = [command, slacks], as a dict of numpy arrays (H, f, "
+          "A, b, lower, upper, cones: [(C, c, d)]) with the solver's answer u, status and "
+          "objective: to check it or solve it with another solver.")
       .def_property_readonly(
           "max_rows", [](const PyController& c) { return c.controller().max_rows(); },
           "Rows the QP may hold.");

@@ -198,3 +198,60 @@ def test_bad_obstacles():
         cbfstl.Controller(cbfstl.Omni3(), obstacles={"walls": []})
     with pytest.raises(cbfstl.Error):
         cbfstl.Controller(cbfstl.Omni3(), obstacles={"discs": [[1, 2, -1]]})
+
+
+def slsqp(qp):
+    """The same QP solved by scipy's SLSQP (an independent solver)."""
+    from scipy.optimize import minimize
+
+    H, f, A, b = qp["H"], qp["f"], qp["A"], qp["b"]
+    constraints = [{"type": "ineq", "fun": lambda u: A @ u - b, "jac": lambda u: A}]
+    for C, c, d in qp["cones"]:
+        # ||C u + c|| <= d as d^2 - ||C u + c||^2 >= 0: smooth where SLSQP needs it.
+        constraints.append({"type": "ineq",
+                            "fun": lambda u, C=C, c=c, d=d: d * d - np.sum((C @ u + c) ** 2),
+                            "jac": lambda u, C=C, c=c: -2 * (C @ u + c) @ C})
+    bounds = [(lo if np.isfinite(lo) else None, hi if np.isfinite(hi) else None)
+              for lo, hi in zip(qp["lower"], qp["upper"])]
+    start = np.clip(np.zeros(len(f)), [b[0] or 0 for b in bounds], [b[1] or 0 for b in bounds])
+    return minimize(lambda u: 0.5 * u @ H @ u + f @ u, start, jac=lambda u: H @ u + f,
+                    bounds=bounds, constraints=constraints, method="SLSQP",
+                    options={"ftol": 1e-10, "maxiter": 500})
+
+
+def test_last_qp_answer_agrees_with_scipy_slsqp():
+    pytest.importorskip("scipy")
+    robot = cbfstl.Omni3()
+    c = cbfstl.Controller(robot, obstacles={"discs": [[1.0, 0.1, 0.3]]},
+                          barrier=cbfstl.ReachGoal([4.0, 0.0], gamma0=-4.5, rate=0.3))
+    rng = np.random.default_rng(2)
+    agreed = 0
+    for k in range(10):
+        x = np.array([rng.uniform(-0.5, 0.3), rng.uniform(-0.5, 0.5), rng.uniform(-3, 3)])
+        people = np.array([[*rng.uniform(0.5, 2.0, 2), *rng.uniform(-0.5, 0.5, 2), 0.25]])
+        r = c.step(0.1 * k, x, user=[x[0] - 1.0, x[1], 0, 0], people=people)
+        qp = c.last_qp()
+        assert qp["A"].shape == (len(qp["b"]), len(qp["f"]))
+        np.testing.assert_array_equal(qp["u"][:3], r.command)
+        assert violation(qp, qp["u"]) <= 1e-9
+        ref = slsqp(qp)
+        objective = lambda u: 0.5 * u @ qp["H"] @ u + qp["f"] @ u  # noqa: E731
+        # SLSQP often stops slightly outside the rows (the 1e4 slack weights turn that into a
+        # lower objective).
+        # Where its point is feasible to 1e-6, it is ours (strictly convex) and ours costs
+        # at most what its violation buys at the largest weight (1e4).
+        gap = violation(qp, ref.x)
+        if gap <= 1e-6:
+            assert objective(qp["u"]) <= objective(ref.x) + 2e4 * gap + 1e-9
+            np.testing.assert_allclose(qp["u"], ref.x, atol=1e-5)
+            agreed += 1
+    assert agreed >= 3
+
+
+def violation(qp, u):
+    """The largest constraint violation of u (0 when feasible)."""
+    worst = [0.0, (qp["b"] - qp["A"] @ u).max(initial=0.0), (qp["lower"] - u).max(),
+             (u - qp["upper"]).max()]
+    for C, c, d in qp["cones"]:
+        worst.append(np.linalg.norm(C @ u + c) - d)
+    return max(worst)

@@ -116,3 +116,18 @@ def test_suite_dataframe(source_dir):
     frame = suite.run(jobs=2).dataframe()
     assert isinstance(frame, pd.DataFrame) and len(frame) == 4
     assert frame["passed"].dtype == bool
+
+
+def test_run_releases_the_gil(source_dir):
+    import threading
+
+    scenario = cbfstl.Scenario.load(source_dir / "scenarios" / "reference.yaml")
+    done = []
+    worker = threading.Thread(target=lambda: done.append(scenario.run(duration=60.0)))
+    count = 0
+    worker.start()
+    while worker.is_alive():
+        count += 1  # runs only if the simulation does not hold the GIL
+    worker.join()
+    assert done and done[0].summary["steps"] == 3001
+    assert count > 10_000

@@ -11,6 +11,8 @@ option(CBFSTL_BUILD_TESTS "Build the test suite" ${CBFSTL_TOP_LEVEL})
 option(CBFSTL_BUILD_APPS "Build the cbfstl command-line tool" ${CBFSTL_TOP_LEVEL})
 option(CBFSTL_BUILD_EXAMPLES "Build the examples" ${CBFSTL_TOP_LEVEL})
 option(CBFSTL_BUILD_BENCH "Build the Google Benchmark suite" OFF)
+option(CBFSTL_BUILD_PYTHON "Build the Python package (python/) where Python 3 and pybind11 are found"
+       ${CBFSTL_TOP_LEVEL})
 option(CBFSTL_WERROR "Treat warnings of cbfstl's own targets as errors" OFF)
 set(CBFSTL_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address;undefined")
 
@@ -67,6 +69,10 @@ endif()
 
 if(CBFSTL_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(CBFSTL_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
 endif()
 
 include(CbfstlInstall)

@@ -69,7 +69,6 @@ void BM_EpisodesInProcess(benchmark::State& state) {
   const cbfstl::io::Suite suite = cbfstl::io::load_suite(suite_path(state.range(0)));
   cbfstl::io::RunOptions options;
   options.write_files = false;
-  options.step_time_column = false;
   for (auto _ : state) {
     for (const cbfstl::io::Episode& episode : suite.episodes) {
       const cbfstl::io::RunOutcome outcome =

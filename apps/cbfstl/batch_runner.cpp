@@ -6,7 +6,6 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <csignal>
 #include <exception>
 #include <mutex>
 #include <string>
@@ -18,40 +17,10 @@
 #include "cbfstl/io/batch_results.hpp"
 #include "cbfstl/io/run.hpp"
 #include "cbfstl/report/report.hpp"
+#include "stop_signals.hpp"
 
 namespace cbfstl::app {
 namespace {
-
-/// The signal received (0: none). Written by the handler, read by the workers: a lock-free
-/// atomic is safe in both (a volatile sig_atomic_t is not, across threads).
-std::atomic<int> g_signal{0};
-static_assert(std::atomic<int>::is_always_lock_free);
-
-extern "C" void on_stop_signal(int signal) {
-  g_signal = signal;
-  // A second signal takes the default action (ends the process): nothing committed is lost.
-  std::signal(signal, SIG_DFL);
-}
-
-/// Installs the handlers for the lifetime of the object and restores the previous ones.
-class StopSignals {
- public:
-  StopSignals() {
-    g_signal = 0;
-    int_ = std::signal(SIGINT, on_stop_signal);
-    term_ = std::signal(SIGTERM, on_stop_signal);
-  }
-  ~StopSignals() {
-    std::signal(SIGINT, int_);
-    std::signal(SIGTERM, term_);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  void (*int_)(int) = SIG_DFL;
-  void (*term_)(int) = SIG_DFL;
-};
 
 std::string clock_text(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
@@ -65,7 +34,6 @@ io::EpisodeResult run_one(const io::Episode& episode, const BatchRunSettings& se
   try {
     const io::Scenario scenario = io::load_episode(episode);
     io::RunOptions options;
-    options.step_time_column = false;
     options.write_files = settings.keep_runs;
     if (settings.keep_runs) {
       options.out_dir = settings.out / "runs" / episode.id;
@@ -101,7 +69,7 @@ BatchRunCounts run_episodes(const std::vector<const io::Episode*>& pending, std:
   int workers = pending.empty() ? 0 : jobs;
 
   const auto worker = [&] {
-    while (g_signal == 0) {
+    while (StopSignals::received() == 0) {
       const std::size_t i = next.fetch_add(1);
       if (i >= pending.size()) break;
       try {
@@ -160,7 +128,7 @@ BatchRunCounts run_episodes(const std::vector<const io::Episode*>& pending, std:
     fmt::print(stderr, "{}\n", line());
   }
   if (fatal) std::rethrow_exception(fatal);
-  counts.signal = g_signal;
+  counts.signal = StopSignals::received();
   return counts;
 }
 

@@ -78,6 +78,9 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   sim::RunnerSettings runner_settings = scenario.runner;
   if (options.seed) runner_settings.seed = *options.seed;
   if (options.duration) runner_settings.duration = *options.duration;
+  // Wall-clock step times only when profiling: otherwise every output is a function of the
+  // scenario and the seed.
+  runner_settings.record_step_time = runner_settings.record_step_time && options.step_time_column;
 
   const std::unique_ptr<model::RobotModel> robot = scenario.robot.make_model();
   control::ControllerSettings controller_settings = scenario.controller;
@@ -186,6 +189,10 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
     // Only the verdict, in memory (`cbfstl batch` without --keep-runs).
     outcome.summary = summarize_run(input, trace, data.trace, names, metrics);
     data.summary = nlohmann::json::parse(summary_json(outcome.summary));
+    return outcome;
+  }
+  if (options.may_write && !options.may_write()) {
+    outcome.cancelled = true;
     return outcome;
   }
   std::filesystem::create_directories(options.out_dir);

@@ -28,8 +28,12 @@ struct RunOptions {
   std::optional<double> duration;     ///< overrides sim.duration [s]
   /// Also write every step's QP (H, f, rows, cones, answer) as JSON lines (empty = no).
   std::filesystem::path dump_qp;
-  /// Write the wall-clock step_time_us column (the only non-deterministic column).
-  bool step_time_column = true;
+  /// Profile the controller: measure each step's wall-clock time (sim.record_step_time allowing)
+  /// and write it, as trace.csv's step_time_us column and summary.json's
+  /// controller.step_time_us percentiles (`cbfstl run --profile`). Off by default, so that
+  /// the same scenario and seed give byte-identical outputs; step times are the only
+  /// non-deterministic values.
+  bool step_time_column = false;
   /// Write the output files (and call extra_output). False: nothing is written; the outcome
   /// holds the summary, data.trace and data.summary only (`cbfstl batch` without --keep-runs).
   bool write_files = true;
@@ -37,6 +41,11 @@ struct RunOptions {
   /// files (`cbfstl run` builds report.html here); it must not expect any of them to exist
   /// yet. An exception from it propagates once every file is complete.
   std::function<void(const RunData&)> extra_output;
+  /// Asked once the simulation is done, before anything is written into out_dir: false
+  /// cancels the writing (the outcome says `cancelled`, nothing is written). `cbfstl run`
+  /// answers it under the lock its signal handling takes, so that a run it abandons cannot
+  /// start writing.
+  std::function<bool()> may_write;
 };
 
 struct RunOutcome {
@@ -45,6 +54,7 @@ struct RunOutcome {
   bool preflight_ok = true;
   std::vector<std::filesystem::path> written;  ///< the files written, in order
   long qp_lines = 0;                           ///< QPs written to dump_qp
+  bool cancelled = false;                      ///< RunOptions::may_write said no
   /// What the files hold, as read_run_data(out_dir) would read it back.
   RunData data;
   [[nodiscard]] bool passed() const noexcept { return io::passed(summary); }

@@ -130,9 +130,8 @@ class Compiler {
   [[noreturn]] void fail_at(const SourceRange& where, const std::string& quoted,
                             const std::string& why) const {
     const std::string message = concat({"'", quoted, "': ", why});
-    throw BarrierCompileError(
-        format_source_message(spec_.source, spec_.source_name, where, message), where.line,
-        where.column);
+    throw BarrierCompileError(spec_.message_at(where, message), where.line + spec_.first_line - 1,
+                              where.column + spec_.first_column - 1);
   }
   [[noreturn]] void fail(const Formula& f, const std::string& why) const {
     fail_at(f.where, quote(f), why);

@@ -26,7 +26,7 @@ void bind_expression(Expression& e, const std::vector<std::string>& columns,
       std::string message = "unknown signal '" + e.name + "': the trace has no such column" +
                             internal::did_you_mean(e.name, columns);
       if (spec != nullptr) {
-        message = format_source_message(spec->source, spec->source_name, e.where, message);
+        message = spec->message_at(e.where, message);
       }
       throw Error(message);
     }

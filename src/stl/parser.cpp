@@ -16,10 +16,18 @@ std::string_view Specification::text_of(const SourceRange& where) const noexcept
   return std::string_view(source).substr(where.offset, where.length);
 }
 
+std::string Specification::message_at(const SourceRange& where, std::string_view message) const {
+  return format_source_message(source, source_name, where, message, first_line, first_column);
+}
+
 std::string format_source_message(std::string_view source, std::string_view source_name,
-                                  const SourceRange& where, std::string_view message) {
-  std::string out = std::string(source_name) + ":" + std::to_string(where.line) + ":" +
-                    std::to_string(where.column) + ": " + std::string(message);
+                                  const SourceRange& where, std::string_view message,
+                                  int first_line, int first_column) {
+  // A synthesised node (line 0) has no place in the file either.
+  const int file_line = where.line == 0 ? 0 : where.line + first_line - 1;
+  const int file_column = where.line == 0 ? where.column : where.column + first_column - 1;
+  std::string out = std::string(source_name) + ":" + std::to_string(file_line) + ":" +
+                    std::to_string(file_column) + ": " + std::string(message);
   if (where.line == 0 || where.offset > source.size()) return out;
   const std::size_t line_begin = where.offset - static_cast<std::size_t>(where.column - 1);
   std::size_t line_end = source.find('\n', line_begin);
@@ -81,8 +89,13 @@ struct Definition {
 
 class Parser {
  public:
-  Parser(std::string_view source, const Vocabulary& vocabulary, std::string_view name)
-      : source_(source), vocabulary_(vocabulary), name_(name) {}
+  Parser(std::string_view source, const Vocabulary& vocabulary, std::string_view name,
+         int first_line, int first_column)
+      : source_(source),
+        vocabulary_(vocabulary),
+        name_(name),
+        first_line_(first_line),
+        first_column_(first_column) {}
 
   Formula run() {
     internal::LexError lex_error;
@@ -154,9 +167,16 @@ class Parser {
     }
   }
 
+  // LINE:COL of `where` in the file the text came from.
+  [[nodiscard]] std::string position(const SourceRange& where) const {
+    return std::to_string(where.line + first_line_ - 1) + ":" +
+           std::to_string(where.column + first_column_ - 1);
+  }
+
   [[noreturn]] void fail(const SourceRange& where, const std::string& message) const {
-    throw SpecError(format_source_message(source_, name_, where, message), where.line,
-                    where.column);
+    throw SpecError(
+        format_source_message(source_, name_, where, message, first_line_, first_column_),
+        where.line + first_line_ - 1, where.column + first_column_ - 1);
   }
 
   // ---- guards -------------------------------------------------------------------------
@@ -244,9 +264,7 @@ class Parser {
       fail(name.where, "'" + id + "' is already a name of the scenario vocabulary");
     }
     if (const auto it = definitions_.find(id); it != definitions_.end()) {
-      fail(name.where, "'" + id + "' is already defined at " +
-                           std::to_string(it->second.where.line) + ":" +
-                           std::to_string(it->second.where.column));
+      fail(name.where, "'" + id + "' is already defined at " + position(it->second.where));
     }
     advance();
     expect(TokenKind::kAssign, "'=' after 'let " + id + "'");
@@ -257,8 +275,7 @@ class Parser {
     Term value = parse_implies();
     if (peek().kind != TokenKind::kSemicolon) {
       fail(peek().where, "expected ';' to end the definition of '" + id + "' (started at " +
-                             std::to_string(let.where.line) + ":" +
-                             std::to_string(let.where.column) + "), found " + describe(peek()));
+                             position(let.where) + "), found " + describe(peek()));
     }
     advance();
     definitions_.emplace(id, Definition{std::move(value), name.where});
@@ -577,8 +594,7 @@ class Parser {
         Term inner = parse_implies();
         if (peek().kind != TokenKind::kRightParen) {
           check_misspelled_operator();
-          fail(peek().where, "expected ')' to close the '(' at " + std::to_string(t.where.line) +
-                                 ":" + std::to_string(t.where.column) + ", found " +
+          fail(peek().where, "expected ')' to close the '(' at " + position(t.where) + ", found " +
                                  describe(peek()));
         }
         advance();
@@ -757,9 +773,8 @@ class Parser {
       }
     }
     if (peek().kind != TokenKind::kRightParen) {
-      fail(peek().where, "expected ')' to close " + id + "( at " + std::to_string(open.where.line) +
-                             ":" + std::to_string(open.where.column) + ", found " +
-                             describe(peek()));
+      fail(peek().where, "expected ')' to close " + id + "( at " + position(open.where) +
+                             ", found " + describe(peek()));
     }
     advance();
     e.where = span_from(first);
@@ -769,6 +784,8 @@ class Parser {
   std::string_view source_;
   const Vocabulary& vocabulary_;
   std::string_view name_;
+  int first_line_;
+  int first_column_;
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
   int depth_ = 0;
@@ -778,13 +795,20 @@ class Parser {
 }  // namespace
 
 Specification parse_specification(std::string_view text, const Vocabulary& vocabulary,
-                                  std::string_view source_name) {
+                                  const SourceOrigin& origin) {
   Specification spec;
   spec.source = std::string(text);
-  spec.source_name = std::string(source_name);
-  Parser parser(spec.source, vocabulary, spec.source_name);
+  spec.source_name = origin.name;
+  spec.first_line = origin.line;
+  spec.first_column = origin.column;
+  Parser parser(spec.source, vocabulary, spec.source_name, spec.first_line, spec.first_column);
   spec.formula = parser.run();
   return spec;
+}
+
+Specification parse_specification(std::string_view text, const Vocabulary& vocabulary,
+                                  std::string_view source_name) {
+  return parse_specification(text, vocabulary, SourceOrigin{std::string(source_name), 1, 1});
 }
 
 Formula parse_formula(std::string_view text, const Vocabulary& vocabulary) {

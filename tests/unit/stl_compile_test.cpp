@@ -105,5 +105,23 @@ TEST(StlCompile, UnboundedAlwaysIsAStayTaskAndFreeSignalsUseTheDefaultRhoOpt) {
   EXPECT_EQ(b.task(0).rho_opt, 2.0);
 }
 
+TEST(StlCompile, ErrorsOfATextInsideAFileNameTheFilesLineAndColumn) {
+  // A scenario's `specification.text: |` block whose first line is line 70 of the file,
+  // indented by 4 (column 5): the compile error names the file's line and column (issue 15 item
+  // 12).
+  const Specification spec =
+      parse_specification("eventually[0,5] robot.x > 1\n  and always[0,60] robot.speed <= 1.0\n",
+                          Vocabulary(), SourceOrigin{"walk.yaml", 70, 5});
+  try {
+    SpecificationBarrier b(spec);
+    FAIL() << "compiled";
+  } catch (const BarrierCompileError& e) {
+    EXPECT_THAT(e.what(), StartsWith("walk.yaml:71:24: 'robot.speed': signal 'robot.speed' is "
+                                     "not part of the state"));
+    EXPECT_EQ(e.line(), 71);
+    EXPECT_EQ(e.column(), 24);
+  }
+}
+
 }  // namespace
 }  // namespace cbfstl::stl

@@ -221,6 +221,27 @@ TEST(StlParserErrors, TypeAndStructureErrors) {
   EXPECT_EQ(headline("abs(x, y) > 0"), "spec:1:1: abs() takes exactly one argument, got 2");
 }
 
+TEST(StlParserErrors, ATextInsideAFileIsPositionedInTheFile) {
+  // Line k of the text is line 40 + k - 1 of the file, starting at its column 7.
+  const SourceOrigin origin{"scenario.yaml", 40, 7};
+  const auto error_at = [&](const std::string& text) -> std::string {
+    try {
+      (void)parse_specification(text, Vocabulary(), origin);
+    } catch (const SpecError& e) {
+      EXPECT_EQ(e.line(), std::stoi(std::string(e.what()).substr(14)));
+      return std::string(e.what()).substr(0, std::string(e.what()).find('\n'));
+    }
+    return "(no error)";
+  };
+  EXPECT_EQ(error_at("always x > 0\nand always[0, 1 y > 0"),
+            "scenario.yaml:41:23: expected ']' after the time bound, found 'y'");
+  EXPECT_EQ(error_at("let a = x;\nlet a = y; a"),
+            "scenario.yaml:41:11: 'a' is already defined at 40:11");
+  EXPECT_EQ(error_at("(x > 0\n"),
+            "scenario.yaml:41:7: expected ')' to close the '(' at 40:7, "
+            "found end of input");
+}
+
 TEST(StlParserErrors, LexicalErrors) {
   EXPECT_EQ(headline("x $ y"), "spec:1:3: unexpected character '$'");
   EXPECT_EQ(headline("x > 1e999"), "spec:1:5: number '1e999' is out of range");

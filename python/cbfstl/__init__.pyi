@@ -210,6 +210,7 @@ class Scenario:
         seed: Optional[int] = None,
         duration: Optional[float] = None,
         out_dir: Optional[Path] = None,
+        profile: bool = False,
     ) -> RunResult: ...
 
 class SuiteResult:

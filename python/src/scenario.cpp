@@ -42,16 +42,13 @@ struct PyRunResult {
 };
 
 PyRunResult run(const io::Scenario& scenario, std::optional<std::uint32_t> seed,
-                std::optional<double> duration, const py::object& out_dir) {
+                std::optional<double> duration, const py::object& out_dir, bool profile) {
   io::RunOptions options;
   options.seed = seed;
   options.duration = duration;
-  options.step_time_column = false;
+  options.step_time_column = profile;
   options.write_files = !out_dir.is_none();
-  if (options.write_files) {
-    options.out_dir = py::str(out_dir).cast<std::string>();
-    options.step_time_column = true;
-  }
+  if (options.write_files) options.out_dir = py::str(out_dir).cast<std::string>();
   PyRunResult result;
   py::gil_scoped_release release;
   result.outcome = io::run_scenario(scenario, options);
@@ -235,11 +232,13 @@ void bind_scenarios(py::module_& m) {
           "The effective settings (robot, user, controller, specification.barrier, sim) with "
           "every default, as a dict that loads back with Scenario.from_dict.")
       .def("run", &run, py::arg("seed") = py::none(), py::arg("duration") = py::none(),
-           py::arg("out_dir") = py::none(),
+           py::arg("out_dir") = py::none(), py::arg("profile") = false,
            "Simulates the scenario, monitors the executed trace and summarises it (the GIL is "
            "released meanwhile). out_dir: also write trace.csv, events.json, summary.json, "
-           "scene.json and people.csv there (as `cbfstl run`, without report.html). Returns a "
-           "RunResult.");
+           "scene.json and people.csv there (as `cbfstl run`, without report.html). profile: "
+           "measure each step's wall-clock time (trace column step_time_us and the summary's "
+           "percentiles; the only non-reproducible output), as `cbfstl run --profile`. "
+           "Returns a RunResult.");
 
   py::class_<PyRunResult>(m, "RunResult", "The outcome of Scenario.run.")
       .def_property_readonly(

@@ -46,7 +46,14 @@ def test_out_dir_writes_the_run_files(tmp_path, source_dir):
     assert {"trace.csv", "summary.json", "events.json"} <= names
     with open(tmp_path / "trace.csv") as f:
         header = next(csv.reader(f))
-    assert "robot.x" in header
+    assert "robot.x" in header and "step_time_us" not in header
+    # Reproducible without profile: a second run writes the same bytes.
+    first = (tmp_path / "trace.csv").read_bytes()
+    scenario = cbfstl.Scenario.load(source_dir / "scenarios" / "minimal.yaml")
+    scenario.run(duration=1.0, out_dir=tmp_path / "again")
+    assert (tmp_path / "again" / "trace.csv").read_bytes() == first
+    profiled = scenario.run(duration=1.0, profile=True).trace
+    assert "step_time_us" in profiled and np.all(profiled["step_time_us"] >= 0)
 
 
 def test_scenario_errors_keep_the_loader_message(source_dir):

@@ -151,3 +151,39 @@ def test_stub_names_every_public_name(source_dir):
             public = {m for m in vars(obj) if not m.startswith("_")}
             assert public <= declared[name], (name, public - declared[name])
         assert obj.__doc__, name
+
+
+def test_controller_enforces_a_compiled_specification():
+    spec = cbfstl.parse("eventually[0,10](dist(robot, Goal) < 0.3)", places={"Goal": [3.0, 1.0]})
+    robot = cbfstl.SingleIntegrator()
+    barrier = cbfstl.Barrier(spec, max_speed=1.0)
+    controller = cbfstl.Controller(robot, barrier=barrier, max_speed=1.0, enable_fov=False)
+    x, reached = np.zeros(3), None
+    for k in range(600):  # 12 s; no nominal: the barrier alone moves the robot
+        result = controller.step(k * 0.02, x)
+        assert result.rows["stl"] <= 1
+        x = robot.integrate(x, result.command, 0.02)
+        if reached is None and np.hypot(x[0] - 3.0, x[1] - 1.0) < 0.3:
+            reached = (k + 1) * 0.02
+    assert reached is not None and reached <= 10.0
+    assert barrier.tasks[0]["phase"] == "satisfied"
+
+
+def test_barrier_compile_error_points_at_the_text():
+    with pytest.raises(cbfstl.BarrierCompileError) as info:
+        cbfstl.Barrier(cbfstl.parse("eventually[0,5](robot.speed > 1)"))
+    e = info.value
+    assert isinstance(e, cbfstl.SpecError) and (e.line, e.column) == (1, 17)
+    assert "signal 'robot.speed' is not part of the state" in str(e)
+    with pytest.raises(cbfstl.BarrierCompileError, match="disjunction"):
+        cbfstl.Barrier(cbfstl.parse("eventually[0,5](robot.x > 1) or eventually[0,4](robot.y > 1)"))
+
+
+def test_pandas_is_optional(monkeypatch, source_dir):
+    import sys
+
+    result = cbfstl.Scenario.load(source_dir / "scenarios" / "minimal.yaml").run(duration=0.2)
+    monkeypatch.setitem(sys.modules, "pandas", None)  # import pandas now fails
+    with pytest.raises(ImportError, match="python3-pandas"):
+        result.dataframe()
+    assert len(result.trace["time"]) == 11  # numpy alone still works

@@ -4,6 +4,8 @@ it into the wheel next to the pure-Python files.
 CBFSTL_CMAKE_BUILD_DIR: an existing, configured build directory to reuse (the tests point it
 at theirs, so the install test does not compile the library again); default build/python-wheel
 under the repository, configured here on first use (release, no tests, apps or examples).
+CBFSTL_SETUP_BUILD_BASE: where setuptools keeps its own build/ and egg-info (default: beside
+this file), so that concurrent installs (the tests) do not share them.
 """
 
 import os
@@ -54,8 +56,12 @@ class CMakeBuild(build_ext):
         shutil.copyfile(built[0], target)
 
 
+work = os.environ.get("CBFSTL_SETUP_BUILD_BASE")
+options = {"build": {"build_base": work}, "egg_info": {"egg_base": work}} if work else {}
+
 setup(
     version=project_version(),
+    options=options,
     ext_modules=[Extension("cbfstl._core", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
 )

@@ -29,6 +29,8 @@ def test_pip_install_into_venv(tmp_path, source_dir):
     python = venv / "bin" / "python"
     env = clean_env()
     env["CBFSTL_CMAKE_BUILD_DIR"] = BINARY_DIR
+    env["CBFSTL_SETUP_BUILD_BASE"] = str(tmp_path / "setup")
+    (tmp_path / "setup").mkdir()
     subprocess.run([str(python), "-m", "pip", "install", "-q", "--no-build-isolation",
                     "--no-index", "--no-deps", str(source_dir / "python")],
                    check=True, env=env, cwd=tmp_path)
@@ -36,6 +38,8 @@ def test_pip_install_into_venv(tmp_path, source_dir):
                          capture_output=True, text=True).stdout
     installed, status = out.split()
     assert pathlib.Path(installed).is_relative_to(venv) and status == "solved"
+    # setuptools' scratch files went to the test's directory, not into the source tree.
+    assert list((tmp_path / "setup").iterdir())
 
 
 def test_cmake_install_component(tmp_path):

@@ -74,7 +74,11 @@ std::size_t start_index(const stl::Trace& trace, const std::optional<double>& at
   throw Error(fmt::format("--at {}: after the trace's last sample at {}", *at, times.back()));
 }
 
-const char* verdict(double rho) { return rho > 0 ? "satisfied" : "violated"; }
+// stl::satisfied() is the rule; a value within the tolerance of 0 says so.
+const char* verdict(double rho) {
+  if (!stl::satisfied(rho)) return "violated";
+  return stl::on_boundary(rho) ? "satisfied: on the boundary, |robustness| <= 1e-9" : "satisfied";
+}
 
 // The robustness signal of the whole formula, and of each top-level conjunct when there
 // are several. The formula's signal is the conjuncts' min (the semantics of `and`, exact in
@@ -137,7 +141,7 @@ int run_monitor(const MonitorOptions& options) {
       throw Error(options.signal + ": cannot write the robustness signal");
     }
   }
-  return rho_first > 0 ? 0 : 1;
+  return stl::satisfied(rho_first) ? 0 : 1;
 }
 
 }  // namespace
@@ -147,7 +151,7 @@ void add_monitor_command(CLI::App& app, int& exit_code) {
   CLI::App* command =
       app.add_subcommand("monitor",
                          "Robustness of an STL specification over a trace. Exit code 0 = satisfied "
-                         "(robustness at the first sample, or at --at, > 0), 1 = violated, "
+                         "(robustness at the first sample, or at --at, >= -1e-9), 1 = violated, "
                          "2 = error.");
   command->add_option("--spec", options->spec,
                       "Specification: a file (when one exists at that path, or the argument "

@@ -48,8 +48,19 @@ expect_in "$out" "conjunct 2: 0.5 (satisfied): always robot.x <= 2" "stdout"
 
 # Specification from a file, with a let and a comment.
 printf '# speed\nlet moving = robot.x >= 0;\nalways moving\n' >"$work/spec.stl"
-run 1 monitor --spec "$work/spec.stl" --trace "$work/trace.csv"
-expect_in "$out" "robustness at t = 0: 0 (violated)" "stdout"
+# robot.x >= 0 with robot.x = 0 at t = 0: a margin of exactly 0 meets a non-strict bound.
+run 0 monitor --spec "$work/spec.stl" --trace "$work/trace.csv"
+expect_in "$out" "robustness at t = 0: 0 (satisfied: on the boundary, |robustness| <= 1e-9)" \
+  "stdout"
+
+# One verdict rule, the tolerance of run's speed-cap check (issue 15 item 12): a speed on
+# its cap by rounding (1 + 2.2e-15) holds the cap; 2e-9 over it does not.
+printf 'time,robot.speed\n0,0.5\n0.02,1.0000000000000022\n0.04,1\n' >"$work/cap.csv"
+run 0 monitor --spec 'always robot.speed <= 1.0' --trace "$work/cap.csv"
+expect_in "$out" "(satisfied: on the boundary" "stdout"
+printf 'time,robot.speed\n0,0.5\n0.02,1.000000002\n' >"$work/over.csv"
+run 1 monitor --spec 'always robot.speed <= 1.0' --trace "$work/over.csv"
+expect_in "$out" "(violated)" "stdout"
 
 # A formula with '/' is text, not a path (issue 15 item 13d): x / 2 - 0.25 at t = 0 is 0.25.
 run 0 monitor --spec 'x / 2 >= 0.25' --trace "$work/trace.csv"

@@ -156,6 +156,22 @@ TEST(StlMonitor, ShiftingTheTimesToAnEpochChangesNothing) {
   }
 }
 
+TEST(StlMonitor, OneVerdictRuleWithTheRoundingTolerance) {
+  // always robot.speed <= 1.0 over a speed the controller held on its cap: 1 + 2.2e-15.
+  const Trace trace({"robot.speed"}, {0, 0.02, 0.04}, {{0.5, 1.0000000000000022, 1.0}});
+  const double rho = robustness(parse_formula("always robot.speed <= 1.0"), trace);
+  EXPECT_LT(rho, 0.0);
+  EXPECT_GT(rho, -1e-14);
+  EXPECT_TRUE(satisfied(rho));
+  EXPECT_TRUE(on_boundary(rho));
+  EXPECT_TRUE(satisfied(0.0));
+  EXPECT_TRUE(satisfied(0.5));
+  EXPECT_FALSE(on_boundary(0.5));
+  EXPECT_FALSE(satisfied(-2e-9));
+  EXPECT_FALSE(satisfied(-kInf));
+  EXPECT_FALSE(satisfied(std::numeric_limits<double>::quiet_NaN()));
+}
+
 TEST(StlMonitor, TiesAndInfinities) {
   const Trace ties({"x"}, {0, 1, 2, 3}, {{2, 2, 2, 2}});
   EXPECT_EQ(rho("eventually[0,1] x", ties), V(4, 2));

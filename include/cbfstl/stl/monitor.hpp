@@ -28,6 +28,23 @@ inline constexpr double kTimeTolerance = 1e-9;
   return kTimeTolerance + (t < 0 ? -t : t) * 0x1p-50;
 }
 
+/// Robustness within this of zero [the predicates' unit: m, m/s, ...] is rounding, not a
+/// margin: a speed the controller holds exactly on its cap of 1 m/s reads 1 + 2e-15 in a
+/// trace. The one verdict rule of `cbfstl monitor`, and the tolerance of `cbfstl run`'s
+/// speed-cap check (io::kSpeedCapTolerance, relative to the cap).
+inline constexpr double kVerdictTolerance = 1e-9;
+
+/// The verdict of a robustness value: satisfied iff rho >= -kVerdictTolerance. So a margin
+/// of exactly 0 (a non-strict bound met with equality) is satisfied, and so is one that
+/// misses it by rounding; NaN never is.
+[[nodiscard]] constexpr bool satisfied(double rho) noexcept { return rho >= -kVerdictTolerance; }
+
+/// |rho| <= kVerdictTolerance: satisfied only thanks to the tolerance, or by a margin too
+/// small to tell from rounding (worth saying next to the verdict).
+[[nodiscard]] constexpr bool on_boundary(double rho) noexcept {
+  return rho >= -kVerdictTolerance && rho <= kVerdictTolerance;
+}
+
 /// Resolves every signal of f to a column index of `columns`. Throws cbfstl::Error for an
 /// unknown signal, naming it and the nearest column (positioned in `spec` when given).
 [[nodiscard]] Formula bind(const Formula& f, const std::vector<std::string>& columns,

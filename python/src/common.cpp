@@ -98,7 +98,17 @@ DoubleArray as_doubles(py::handle value, const char* name, bool finite) {
   return result;
 }
 
-YAML::Node to_yaml(py::handle value, const std::string& path) {
+namespace {
+
+/// Nesting levels of a settings value (deeper is refused: a dict holding itself would recurse
+/// until the stack overflows).
+constexpr int kMaxSettingsDepth = 64;
+
+YAML::Node to_yaml_at(py::handle value, const std::string& path, int depth) {
+  if (depth > kMaxSettingsDepth) {
+    throw py::value_error(path + ": nested deeper than " + std::to_string(kMaxSettingsDepth) +
+                          " levels");
+  }
   if (value.is_none()) return YAML::Node(YAML::NodeType::Null);
   if (PyBool_Check(value.ptr())) return YAML::Node(value.ptr() == Py_True ? "true" : "false");
   if (PyLong_Check(value.ptr()) || PyFloat_Check(value.ptr())) {
@@ -117,7 +127,7 @@ YAML::Node to_yaml(py::handle value, const std::string& path) {
                               ": keys must be strings, got " + py::repr(key).cast<std::string>());
       }
       const std::string name = key.cast<std::string>();
-      map[name] = to_yaml(item, join_key(path, name));
+      map[name] = to_yaml_at(item, join_key(path, name), depth + 1);
     }
     return map;
   }
@@ -125,17 +135,21 @@ YAML::Node to_yaml(py::handle value, const std::string& path) {
     YAML::Node sequence(YAML::NodeType::Sequence);
     std::size_t i = 0;
     for (const py::handle item : value) {
-      sequence.push_back(to_yaml(item, path + "[" + std::to_string(i++) + "]"));
+      sequence.push_back(to_yaml_at(item, path + "[" + std::to_string(i++) + "]", depth + 1));
     }
     return sequence;
   }
   // numpy arrays and scalars: their Python equivalents.
   if (py::hasattr(value, "tolist") && py::hasattr(value, "dtype")) {
-    return to_yaml(value.attr("tolist")(), path);
+    return to_yaml_at(value.attr("tolist")(), path, depth + 1);
   }
   throw py::value_error(path + " = " + py::repr(value).cast<std::string>() +
                         ": expected a number, bool, string, list or dict, got " + type_name(value));
 }
+
+}  // namespace
+
+YAML::Node to_yaml(py::handle value, const std::string& path) { return to_yaml_at(value, path, 0); }
 
 py::object from_json(const nlohmann::json& json) { return json_to_python(json); }
 py::object from_json(const nlohmann::ordered_json& json) { return json_to_python(json); }

@@ -103,3 +103,10 @@ def _suite_dataframe(self):
 
 RunResult.dataframe = _run_dataframe
 SuiteResult.dataframe = _suite_dataframe
+
+# help() and repr() name the public package, not the extension module.
+for _name in __all__:
+    _obj = globals()[_name]
+    if isinstance(_obj, type) and _obj.__module__ == "cbfstl._core":
+        _obj.__module__ = "cbfstl"
+del _name, _obj

@@ -45,7 +45,7 @@ io::EpisodeResult run_one(const io::Episode& episode, const BatchRunSettings& se
     result.id = episode.id;
     result.group = episode.group;
     result.parameters = episode.parameters;
-    result.summary = nlohmann::ordered_json::parse(io::summary_json(outcome.summary));
+    result.summary = io::summary_document(outcome.summary);  // the values, not their text
     result.preflight = outcome.preflight;
   } catch (const std::exception& e) {
     result = io::failed_episode(episode, e.what());

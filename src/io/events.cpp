@@ -8,6 +8,7 @@
 #include "cbfstl/io/atomic_file.hpp"
 #include "cbfstl/sim/clearance.hpp"
 #include "cbfstl/sim/contacts.hpp"
+#include "io/json_text.hpp"
 #include "io/task_entries.hpp"
 
 namespace cbfstl::io {
@@ -164,6 +165,11 @@ std::vector<Event> extract_events(std::span<const sim::TraceRecord> trace,
 }
 
 std::string events_json(std::span<const Event> events) {
+  // Replacement characters for invalid UTF-8 (a task name) rather than an exception.
+  return internal::json_file_text(events_document(events));
+}
+
+nlohmann::ordered_json events_document(std::span<const Event> events) {
   Json array = Json::array();
   for (const Event& event : events) {
     Json details = Json::object();
@@ -181,8 +187,7 @@ std::string events_json(std::span<const Event> events) {
     object["details"] = std::move(details);
     array.push_back(std::move(object));
   }
-  // Replacement characters for invalid UTF-8 (a task name) rather than an exception.
-  return array.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+  return array;
 }
 
 void write_events_json(const std::filesystem::path& path, std::span<const Event> events) {

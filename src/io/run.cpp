@@ -20,6 +20,7 @@
 #include "cbfstl/sim/spec_mission.hpp"
 #include "cbfstl/stl/formula.hpp"
 #include "cbfstl/stl/preflight.hpp"
+#include "io/json_text.hpp"
 
 namespace cbfstl::io {
 namespace {
@@ -188,7 +189,7 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   if (!options.write_files) {
     // Only the verdict, in memory (`cbfstl batch` without --keep-runs).
     outcome.summary = summarize_run(input, trace, data.trace, names, metrics);
-    data.summary = nlohmann::json::parse(summary_json(outcome.summary));
+    data.summary = internal::plain_json(summary_document(outcome.summary));
     return outcome;
   }
   if (options.may_write && !options.may_write()) {
@@ -208,18 +209,19 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   std::future<void> trace_file =
       std::async(std::launch::async, [&] { write_trace_csv_file(trace_path, data.trace); });
   std::future<void> other_files;
-  std::string events_text;
-  std::string summary_text;
-  std::string scene_text;
+  nlohmann::ordered_json events_doc;
+  nlohmann::ordered_json summary_doc;
+  nlohmann::ordered_json scene_doc;
   try {
     outcome.summary = summarize_run(input, trace, data.trace, names, metrics);
-    // The JSON outputs are kept as parsed from the text written, so they equal what
-    // read_run_data() reads back (numbers, key order, replaced invalid UTF-8).
-    events_text =
-        events_json(extract_events(trace, names, scenario.world, &people, metrics_settings));
-    data.events = nlohmann::json::parse(events_text);
-    summary_text = summary_json(outcome.summary);
-    data.summary = nlohmann::json::parse(summary_text);
+    // Each JSON output is built once, as a document: its text is what the file gets, and its
+    // values are what the run's data keeps (plain_json: what read_run_data() would read back
+    // from the file), without writing the text and parsing it again.
+    events_doc =
+        events_document(extract_events(trace, names, scenario.world, &people, metrics_settings));
+    data.events = internal::plain_json(events_doc);
+    summary_doc = summary_document(outcome.summary);
+    data.summary = internal::plain_json(summary_doc);
     // The static scene and the pedestrians over time, for the report and the video.
     SceneInput scene{.scenario = &scenario,
                      .runner = runner_settings,
@@ -228,15 +230,15 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
                                       : std::vector<SceneTask>{},
                      .spec_start = detected,
                      .people = &people};
-    scene_text = scene_json(scene, trace);
-    data.scene = nlohmann::json::parse(scene_text);
+    scene_doc = scene_document(scene, trace);
+    data.scene = internal::plain_json(scene_doc);
     data.people = people_trace(scenario.crowd, people, trace);
 
     other_files = std::async(std::launch::async, [&] {
       write_trace_csv_file(people_path, data.people);
-      write_file_atomically(events_path, events_text);
-      write_file_atomically(summary_path, summary_text);
-      write_file_atomically(scene_path, scene_text);
+      write_file_atomically(events_path, internal::json_file_text(events_doc));
+      write_file_atomically(summary_path, internal::json_file_text(summary_doc));
+      write_file_atomically(scene_path, internal::json_file_text(scene_doc));
     });
     if (options.extra_output) options.extra_output(data);
   } catch (...) {

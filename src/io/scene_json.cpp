@@ -8,6 +8,7 @@
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/atomic_file.hpp"
 #include "cbfstl/io/people_csv.hpp"
+#include "io/json_text.hpp"
 
 namespace cbfstl::io {
 namespace {
@@ -141,6 +142,11 @@ std::vector<SceneTask> scene_tasks(const stl::SpecificationBarrier& barrier,
 }
 
 std::string scene_json(const SceneInput& input, std::span<const sim::TraceRecord> trace) {
+  return internal::json_file_text(scene_document(input, trace));
+}
+
+nlohmann::ordered_json scene_document(const SceneInput& input,
+                                      std::span<const sim::TraceRecord> trace) {
   if (input.scenario == nullptr) throw Error("scene.json: no scenario given");
   const Scenario& scenario = *input.scenario;
   Json pedestrians = Json::array();
@@ -165,7 +171,7 @@ std::string scene_json(const SceneInput& input, std::span<const sim::TraceRecord
         {"duration", number(input.runner.duration)},
         {"seed", input.runner.seed}}},
   };
-  return scene.dump(2) + "\n";
+  return scene;
 }
 
 void write_scene_json(const std::filesystem::path& path, const SceneInput& input,

@@ -7,6 +7,7 @@
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/atomic_file.hpp"
 #include "cbfstl/stl/monitor.hpp"
+#include "io/json_text.hpp"
 #include "io/task_entries.hpp"
 
 namespace cbfstl::io {
@@ -241,6 +242,11 @@ bool passed(const RunSummary& s) noexcept {
 }
 
 std::string summary_json(const RunSummary& s) {
+  // Replacement characters for invalid UTF-8 (a name or text) rather than an exception.
+  return internal::json_file_text(summary_document(s));
+}
+
+nlohmann::ordered_json summary_document(const RunSummary& s) {
   const sim::Metrics& m = s.metrics;
   Json j;
   j["scenario"] = s.scenario;
@@ -316,8 +322,7 @@ std::string summary_json(const RunSummary& s) {
   j["proxemics"] = proxemics_json(m);
   j["user"] = user_json(m);
 
-  // Replacement characters for invalid UTF-8 (a name or text) rather than an exception.
-  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+  return j;
 }
 
 void write_summary_json(const std::filesystem::path& path, const RunSummary& summary) {

@@ -73,6 +73,22 @@ TEST_F(RunExtraOutput, IsCalledOnceWithTheRunsFinalData) {
   EXPECT_TRUE(only_final_files());
 }
 
+TEST_F(RunExtraOutput, TheDataEqualsTheFilesEvenForInvalidUtf8) {
+  // The JSON outputs are kept as documents, not parsed back from their text: their values must
+  // still be what the files read back, a name that is not UTF-8 replaced alike.
+  scenario_.name = "bad \xff\xfe name \xe2\x82";
+  options_.duration = 2.0;
+  const RunOutcome outcome = run_scenario(scenario_, options_);
+  const RunData files = read_run_data(dir_);
+  EXPECT_EQ(files.summary, outcome.data.summary);
+  EXPECT_EQ(files.events, outcome.data.events);
+  EXPECT_EQ(files.scene, outcome.data.scene);
+  const std::string name = outcome.data.summary["scenario"];
+  EXPECT_EQ(name.find('\xff'), std::string::npos);
+  EXPECT_NE(name.find("\xef\xbf\xbd"), std::string::npos);  // U+FFFD
+  EXPECT_EQ(outcome.summary.scenario, scenario_.name);      // the typed summary keeps the bytes
+}
+
 TEST_F(RunExtraOutput, TheSummaryNamesThePedestrianModelOfTheScenario) {
   options_.write_files = false;
   options_.duration = 1.0;

@@ -5,6 +5,7 @@
 /// `{"time": .., "step": .., "kind": "..", "details": {..}}` in step order.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <string_view>
@@ -60,6 +61,8 @@ struct Event {
 
 /// events.json: the array of events, two-space indented, ending with a newline.
 [[nodiscard]] std::string events_json(std::span<const Event> events);
+/// The same as a JSON document (events_json() is its text).
+[[nodiscard]] nlohmann::ordered_json events_document(std::span<const Event> events);
 
 /// events_json into `path`, atomically (write_file_atomically).
 void write_events_json(const std::filesystem::path& path, std::span<const Event> events);

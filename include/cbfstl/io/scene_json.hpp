@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
@@ -52,6 +53,9 @@ struct SceneInput {
 /// Non-finite numbers are null. Throws cbfstl::Error if input.scenario is null.
 [[nodiscard]] std::string scene_json(const SceneInput& input,
                                      std::span<const sim::TraceRecord> trace);
+/// The same as a JSON document (scene_json() is its text).
+[[nodiscard]] nlohmann::ordered_json scene_document(const SceneInput& input,
+                                                    std::span<const sim::TraceRecord> trace);
 
 /// scene_json into `path`, atomically (write_file_atomically).
 void write_scene_json(const std::filesystem::path& path, const SceneInput& input,

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
@@ -143,6 +144,10 @@ struct RunSummary {
 /// summary.json: keys in a fixed order, numbers finite or null (null: infinite or undefined),
 /// two-space indented, ending with a newline.
 [[nodiscard]] std::string summary_json(const RunSummary& summary);
+
+/// The same as a JSON document (summary_json() is its text), for callers that keep the values:
+/// the batch's episode records, the run's data for the report.
+[[nodiscard]] nlohmann::ordered_json summary_document(const RunSummary& summary);
 
 /// summary_json into `path`, atomically (write_file_atomically).
 void write_summary_json(const std::filesystem::path& path, const RunSummary& summary);

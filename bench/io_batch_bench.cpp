@@ -3,7 +3,9 @@
 // after another in this process without the batch (BM_EpisodesInProcess/suite:S: load each
 // episode's scenario, run it without writing files), which is what a batch must not add much
 // to. Counters: episodes per second, and the command's peak resident memory (max_rss_mb, from
-// wait4), which must stay flat in the number of episodes (suite 0 has 4, suite 1 has 320).
+// wait4), which must stay flat in the number of episodes: compare suite 1's 320 episodes with
+// its first eighth (shard:8, `--shard 1/8`, 40 of the same kind; suite 0's 4 episodes are
+// smaller ones).
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -35,13 +37,23 @@ void BM_BatchCommand(benchmark::State& state) {
   std::string out_dir = out.string();
   std::string jobs_flag = "-j";
   std::string jobs = std::to_string(state.range(1));
-  std::array<char*, 8> argv{program.data(), batch.data(),     suite.data(), out_flag.data(),
-                            out_dir.data(), jobs_flag.data(), jobs.data(),  nullptr};
+  const std::int64_t shards = state.range(2);
+  std::string shard_flag = "--shard";
+  std::string shard = "1/" + std::to_string(shards);
+  std::array<char*, 10> argv{program.data(), batch.data(),     suite.data(), out_flag.data(),
+                             out_dir.data(), jobs_flag.data(), jobs.data(),  nullptr,
+                             nullptr,        nullptr};
+  if (shards > 1) {
+    argv[7] = shard_flag.data();
+    argv[8] = shard.data();
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  const std::size_t episodes = cbfstl::io::load_suite(suite).episodes.size();
+  const std::size_t all = cbfstl::io::load_suite(suite).episodes.size();
+  const std::size_t episodes =
+      (all + static_cast<std::size_t>(shards) - 1) / static_cast<std::size_t>(shards);
   double max_rss_mb = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -89,11 +101,12 @@ void configure(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_BatchCommand)
-    ->ArgNames({"suite", "jobs"})
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Args({1, 1})
-    ->Args({1, 2})
+    ->ArgNames({"suite", "jobs", "shard"})
+    ->Args({0, 1, 1})
+    ->Args({0, 2, 1})
+    ->Args({1, 1, 8})
+    ->Args({1, 1, 1})
+    ->Args({1, 2, 1})
     ->Apply(configure);
 BENCHMARK(BM_EpisodesInProcess)->ArgNames({"suite"})->Arg(0)->Arg(1)->Apply(configure);
 BENCHMARK_MAIN();

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
@@ -37,6 +38,8 @@ struct SummaryTask {
 struct SummaryInput {
   std::string scenario;  ///< the scenario's name
   std::uint32_t seed = 0;
+  /// How the pedestrians moved: the scenario's `pedestrians.model` (kPedestrianModelNames).
+  std::string pedestrian_model = "replay";
   double speed_cap_mps = std::numeric_limits<double>::infinity();  ///< v_max [m/s]
   /// The guiding phase [from, to] over which the metrics' in-view ratio was computed [s]
   /// (sim::MetricsSettings::view_from, view_to); reported with the ratio.
@@ -79,8 +82,9 @@ struct TaskSummary {
 struct RunSummary {
   std::string scenario;
   std::uint32_t seed = 0;
-  std::string version{kVersion};  ///< cbfstl's version
-  double duration_s = 0.0;        ///< last record's time - first record's time [s]
+  std::string pedestrian_model = "replay";  ///< SummaryInput::pedestrian_model
+  std::string version{kVersion};            ///< cbfstl's version
+  double duration_s = 0.0;                  ///< last record's time - first record's time [s]
 
   std::string specification;           ///< source text (empty: none)
   std::optional<double> spec_start_s;  ///< time the robustness is evaluated at [s]
@@ -140,6 +144,10 @@ struct RunSummary {
 /// summary.json: keys in a fixed order, numbers finite or null (null: infinite or undefined),
 /// two-space indented, ending with a newline.
 [[nodiscard]] std::string summary_json(const RunSummary& summary);
+
+/// The same as a JSON document (summary_json() is its text), for callers that keep the values:
+/// the batch's episode records, the run's data for the report.
+[[nodiscard]] nlohmann::ordered_json summary_document(const RunSummary& summary);
 
 /// summary_json into `path`, atomically (write_file_atomically).
 void write_summary_json(const std::filesystem::path& path, const RunSummary& summary);

@@ -200,23 +200,39 @@ def test_bad_obstacles():
         cbfstl.Controller(cbfstl.Omni3(), obstacles={"discs": [[1, 2, -1]]})
 
 
-def slsqp(qp):
-    """The same QP solved by scipy's SLSQP (an independent solver)."""
+def slsqp(qp, start=None):
+    """The same QP solved by scipy's SLSQP (an independent solver). Columns pinned by equal
+    bounds (slacks whose rows are absent) are substituted out first: SLSQP handles equal
+    bounds poorly and stops short of the optimum."""
     from scipy.optimize import minimize
 
+    lower, upper = np.asarray(qp["lower"]), np.asarray(qp["upper"])
+    free = lower < upper
+    pinned = np.where(free, 0.0, lower)
     H, f, A, b = qp["H"], qp["f"], qp["A"], qp["b"]
-    constraints = [{"type": "ineq", "fun": lambda u: A @ u - b, "jac": lambda u: A}]
+    Hf, ff = H[np.ix_(free, free)], f[free] + H[np.ix_(free, ~free)] @ pinned[~free]
+    Af, bf = A[:, free], b - A[:, ~free] @ pinned[~free]
+    constraints = [{"type": "ineq", "fun": lambda z: Af @ z - bf, "jac": lambda z: Af}]
     for C, c, d in qp["cones"]:
         # ||C u + c|| <= d as d^2 - ||C u + c||^2 >= 0: smooth where SLSQP needs it.
+        Cf, cf = C[:, free], c + C[:, ~free] @ pinned[~free]
         constraints.append({"type": "ineq",
-                            "fun": lambda u, C=C, c=c, d=d: d * d - np.sum((C @ u + c) ** 2),
-                            "jac": lambda u, C=C, c=c: -2 * (C @ u + c) @ C})
+                            "fun": lambda z, C=Cf, c=cf, d=d: d * d - np.sum((C @ z + c) ** 2),
+                            "jac": lambda z, C=Cf, c=cf: -2 * (C @ z + c) @ C})
     bounds = [(lo if np.isfinite(lo) else None, hi if np.isfinite(hi) else None)
-              for lo, hi in zip(qp["lower"], qp["upper"])]
-    start = np.clip(np.zeros(len(f)), [b[0] or 0 for b in bounds], [b[1] or 0 for b in bounds])
-    return minimize(lambda u: 0.5 * u @ H @ u + f @ u, start, jac=lambda u: H @ u + f,
-                    bounds=bounds, constraints=constraints, method="SLSQP",
-                    options={"ftol": 1e-10, "maxiter": 500})
+              for lo, hi in zip(lower[free], upper[free])]
+    if start is None:
+        start = np.clip(np.zeros(int(free.sum())), [b[0] or 0 for b in bounds],
+                        [b[1] or 0 for b in bounds])
+    else:
+        start = np.asarray(start)[free]
+    result = minimize(lambda z: 0.5 * z @ Hf @ z + ff @ z, start, jac=lambda z: Hf @ z + ff,
+                      bounds=bounds, constraints=constraints, method="SLSQP",
+                      options={"ftol": 1e-10, "maxiter": 500})
+    full = pinned.copy()
+    full[free] = result.x
+    result.x = full
+    return result
 
 
 def test_last_qp_answer_agrees_with_scipy_slsqp():
@@ -243,7 +259,11 @@ def test_last_qp_answer_agrees_with_scipy_slsqp():
         gap = violation(qp, ref.x)
         if gap <= 1e-6:
             assert objective(qp["u"]) <= objective(ref.x) + 2e4 * gap + 1e-9
-            np.testing.assert_allclose(qp["u"], ref.x, atol=1e-5)
+        # SLSQP often stops short from a cold start (status 8 on these slack-heavy QPs); from
+        # our answer it must not find a feasible point that costs less.
+        polished = slsqp(qp, start=qp["u"])
+        if violation(qp, polished.x) <= 1e-9:
+            assert objective(polished.x) >= objective(qp["u"]) - 1e-7 * (1 + abs(objective(qp["u"])))
             agreed += 1
     assert agreed >= 3
 

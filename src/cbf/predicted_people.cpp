@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "cbfstl/error.hpp"
 #include "model/format.hpp"
@@ -14,6 +15,10 @@ using model::internal::format_number;
 
 /// Nearer than this to the predicted path [m], the robot counts as on it.
 constexpr double kOnPath = 1e-9;
+/// How much a metre off a collision course raises the row [1], and beyond how many metres
+/// off it the row is dropped.
+constexpr double kCourseGain = 4.0;
+constexpr double kCourseCutoff = 1.0;
 
 /// The point of segment [a, b] (a at path time 0, b at 1 in the segment's own time) where
 /// d(p, point) - growth * s is smallest, as s in [0, 1]: the disc around the path grows by
@@ -29,6 +34,28 @@ double worst_on_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
   const double lateral = (p - a - foot * d).norm();
   const double s = foot + growth * lateral / std::sqrt(length2 * (length2 - growth * growth));
   return std::clamp(s, 0.0, 1.0);
+}
+
+/// By how much robot and person, the robot keeping velocity v and the person following its
+/// predicted path, stay clear of the grown clearance within the horizon [m] (< 0: they meet).
+double course_margin(const Eigen::Vector2d& p, const Eigen::Vector2d& v,
+                     const Eigen::Vector2d& start, std::span<const Eigen::Vector2d> path,
+                     double step, double clearance, double growth) noexcept {
+  // Segment by segment both move linearly: the person along its path, the robot at v. The
+  // closest approach of the offset o(s) = o0 + s w over the segment's [0, step].
+  Eigen::Vector2d from = start;
+  double time = 0.0;
+  double margin = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& to : path) {
+    const Eigen::Vector2d offset = from - (p + time * v);
+    const Eigen::Vector2d closing = (to - from) / step - v;
+    const double closing2 = closing.squaredNorm();
+    const double s = closing2 > 0.0 ? std::clamp(-offset.dot(closing) / closing2, 0.0, step) : 0.0;
+    margin = std::min(margin, (offset + s * closing).norm() - (clearance + growth * (time + s)));
+    from = to;
+    time += step;
+  }
+  return margin;
 }
 
 }  // namespace
@@ -61,9 +88,10 @@ PredictedPeopleTerm::PredictedPeopleTerm(const AnticipationSettings& settings,
                                          const PeopleTermSettings& people)
     : settings_((settings.validate(), settings)),
       people_((people.validate(), people)),
-      points_(settings.horizon > 0.0
-                  ? std::max(1, static_cast<int>(std::ceil(settings.horizon / settings.step - 1e-9)))
-                  : 0),
+      points_(
+          settings.horizon > 0.0
+              ? std::max(1, static_cast<int>(std::ceil(settings.horizon / settings.step - 1e-9)))
+              : 0),
       predictor_(&constant_velocity_) {}
 
 void PredictedPeopleTerm::set_predictor(const PeoplePredictor* predictor) noexcept {
@@ -72,7 +100,8 @@ void PredictedPeopleTerm::set_predictor(const PeoplePredictor* predictor) noexce
 
 int PredictedPeopleTerm::max_rows() const noexcept { return enabled() ? people_.max_people : 0; }
 
-int PredictedPeopleTerm::write(const TermInput& input, std::span<BarrierSample> out) const noexcept {
+int PredictedPeopleTerm::write(const TermInput& input,
+                               std::span<BarrierSample> out) const noexcept {
   if (!enabled()) return 0;
   const Eigen::Vector2d p = input.x.head<2>();
   const double margin = people_.robot_radius + people_.safety_margin;
@@ -85,10 +114,16 @@ int PredictedPeopleTerm::write(const TermInput& input, std::span<BarrierSample> 
   for (std::size_t j = 0; j < input.people.size() && j < capacity && k < out.size(); ++j) {
     const Person& person = input.people[j];
     if (!person.anticipate) continue;
-    predictor_->predict(person, input.t, step, predicted);
-    // h = min over the path of d(p, path point) - (D + growth * its time).
     const double clearance = person.radius + margin;
     const double growth = settings_.spread * person.velocity.norm();
+    predictor_->predict(person, input.t, step, predicted);
+    // Off a collision course by m, the row is raised by kCourseGain m, and dropped where
+    // that puts it out of reach: a row that appears and vanishes with the course would
+    // switch the command back and forth.
+    const double course =
+        course_margin(p, input.velocity, person.position, predicted, step, clearance, growth);
+    if (course > kCourseCutoff) continue;
+    // h = min over the path of d(p, path point) - (D + growth * its time).
     double best = (p - person.position).norm() - clearance;
     Eigen::Vector2d nearest = person.position;
     double nearest_time = 0.0;
@@ -121,7 +156,7 @@ int PredictedPeopleTerm::write(const TermInput& input, std::span<BarrierSample> 
       normal = Eigen::Vector2d(-heading.y(), heading.x());
     }
     BarrierSample& s = out[k++];
-    s.h = best;
+    s.h = best + kCourseGain * std::max(0.0, course);
     s.dh_dx << normal.x(), normal.y(), 0.0;
     s.dh_dt = -normal.dot(person.velocity);
   }

@@ -167,10 +167,11 @@ void Controller::build_cost(const Observation& obs, bool fallback) noexcept {
   problem_.H.setZero(n, n);
   problem_.f.setZero(n);
   // u^T Q u = 1/2 u^T (2Q) u; tracking adds w ||u - u_nom||^2. The fallback prefers stopping:
-  // neither the nominal nor the previous command pulls it.
+  // the nominal does not pull it. It keeps the smoothing term: without it the command jumps
+  // between the fallback's and the normal step's answers and chatters.
   const bool track = !fallback && obs.nominal.has_value() && settings_.nominal_weight > 0.0;
   // The first step after construction or reset() has no previous command to stay close to.
-  const double smoothing = !fallback && has_previous_input_ ? settings_.smoothing_weight : 0.0;
+  const double smoothing = has_previous_input_ ? settings_.smoothing_weight : 0.0;
   const double input_curvature =
       2.0 * (settings_.input_weight + (track ? settings_.nominal_weight : 0.0) + smoothing);
   for (int i = 0; i < num_inputs_; ++i) problem_.H(i, i) = input_curvature;
@@ -181,7 +182,8 @@ void Controller::build_cost(const Observation& obs, bool fallback) noexcept {
   problem_.f(stl_slack_column_) = settings_.stl_slack_linear_weight;
   problem_.f(fov_slack_column_) = settings_.fov_slack_linear_weight;
   problem_.H(people_slack_column_, people_slack_column_) =
-      2.0 * (fallback ? kPeopleSlackQuadraticWeight : settings_.anticipation_slack_quadratic_weight);
+      2.0 *
+      (fallback ? kPeopleSlackQuadraticWeight : settings_.anticipation_slack_quadratic_weight);
   problem_.f(people_slack_column_) =
       fallback ? kPeopleSlackLinearWeight : settings_.anticipation_slack_linear_weight;
 }
@@ -200,6 +202,14 @@ void Controller::build_bounds() noexcept {
   problem_.set_num_cones(1);
   num_row_terms_ = 0;
   row_start_[0] = 0;
+}
+
+Eigen::Vector2d Controller::previous_velocity(const model::State& x) const noexcept {
+  if (!has_previous_input_) return Eigen::Vector2d::Zero();
+  const model::Twist twist = model_.body_twist(x, previous_input_);
+  const double c = std::cos(x(2));
+  const double s = std::sin(x(2));
+  return {c * twist(0) - s * twist(1), s * twist(0) + c * twist(1)};
 }
 
 double Controller::max_yaw_rate() const noexcept {
@@ -300,7 +310,7 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
 
   int dropped = 0;
   const cbf::User* user = obs.user ? &*obs.user : nullptr;
-  const cbf::TermInput input{x, obs.time, nearest_people(obs, dropped), user};
+  const cbf::TermInput input{x, obs.time, nearest_people(obs, dropped), user, previous_velocity(x)};
   result.people_dropped = dropped;
 
   // Hard rows get the sampled-data margin; see ControllerSettings::sampling_period.
@@ -313,8 +323,8 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
                   arc_dip_rate, result);
     add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain, -1, arc_dip_rate,
                   result);
-    add_term_rows(anticipation_term_, TermKind::kAnticipation, input,
-                  settings_.anticipation_gain, people_slack_column_, 0.0, result);
+    add_term_rows(anticipation_term_, TermKind::kAnticipation, input, settings_.anticipation_gain,
+                  people_slack_column_, 0.0, result);
   }
   if (settings_.enable_fov) {
     add_term_rows(fov_term_, TermKind::kFieldOfView, input, settings_.fov_gain, fov_slack_column_,
@@ -364,8 +374,8 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
                   arc_dip_rate, result);
     // The user's row is the term's last and stays hard; the people rows before it give way.
     people_first = problem_.num_rows();
-    people_rows = std::min(static_cast<int>(input.people.size()),
-                           people_term_.settings().max_people);
+    people_rows =
+        std::min(static_cast<int>(input.people.size()), people_term_.settings().max_people);
     add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain,
                   people_slack_column_, arc_dip_rate, result, people_rows);
     capped = cap_people_rows(people_first, people_rows);
@@ -399,9 +409,9 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
 
 double Controller::cap_people_rows(int first, int count) noexcept {
   // A people row reads a u >= b with a u = dh/dp . v (people rows do not depend on the
-  // heading; the drift is in b) and the speed cap allows any v with ||v|| <= reachable_speed(): alone, the row
-  // can ask at most ||dh/dp|| reachable_speed(). A hair below it, so the capped row keeps an
-  // interior point.
+  // heading; the drift is in b) and the speed cap allows any v with ||v|| <= reachable_speed():
+  // alone, the row can ask at most ||dh/dp|| reachable_speed(). A hair below it, so the capped row
+  // keeps an interior point.
   constexpr double kReachableFraction = 0.999;
   double largest = 0.0;
   for (int r = 0; r < count; ++r) {

@@ -340,8 +340,7 @@ class SuiteLoader {
     const std::string key =
         internal::yaml_text(settings) + "\n" + std::to_string(scene.legs.length) + " " +
         std::to_string(scene.legs.start_offset) + " " + std::to_string(scene.legs.reach_tolerance) +
-        " " + std::to_string(scene.legs.tail_time) +
-        " " + std::to_string(scene.legs.window_factor);
+        " " + std::to_string(scene.legs.tail_time) + " " + std::to_string(scene.legs.window_factor);
     auto found = tasks_.find(key);
     if (found == tasks_.end()) {
       try {

@@ -28,8 +28,7 @@ class ContactTracker {
   // One record's clearance to one thing. `present_before`: it was in the scene at record k - 1;
   // `p_other`: its centre at k (unused for obstacles).
   void update(int& open, std::size_t k, ClearanceTo with, int person, double clearance,
-              bool present_before, const Eigen::Vector2d& p_other,
-              const Eigen::Vector2d& v_other) {
+              bool present_before, const Eigen::Vector2d& p_other, const Eigen::Vector2d& v_other) {
     if (!(clearance < 0.0)) {
       open = -1;
       return;
@@ -66,7 +65,7 @@ class ContactTracker {
       const double robot_closing = world_velocity(before).dot(towards);
       const double other_closing = -v_other.dot(towards);
       c.cause = standing || robot_closing <= other_closing ? ContactCause::kWalkedIntoRobot
-                                                            : ContactCause::kRobotMovedInto;
+                                                           : ContactCause::kRobotMovedInto;
     }
     open = static_cast<int>(out_.contacts.size());
     out_.contacts.push_back(c);

@@ -10,14 +10,15 @@ scenario="$2/scenarios/large_crowd.yaml"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
-# The earlier run is short (cheap to copy), the new one long (about a second).
+# The earlier run is short (cheap to copy), the new one long (3000 s simulated: several
+# seconds, so that the early signals land before it ends on an idle machine too).
 run() { "$cbfstl" run "$scenario" "$@"; }
 # Started in the background as the command itself, so that $! is its pid (a function would be
 # a subshell between).
 
 # The earlier run (seed 1) and, elsewhere, the whole new run (seed 2) to compare with.
 run --out "$work/old" --seed 1 --duration 5 >/dev/null 2>&1 || [ $? -eq 1 ] || fail "the earlier run failed"
-run --out "$work/new" --seed 2 --duration 300 >/dev/null 2>&1 || [ $? -eq 1 ] ||
+run --out "$work/new" --seed 2 --duration 3000 >/dev/null 2>&1 || [ $? -eq 1 ] ||
   fail "the new run failed"
 cmp -s "$work/old/trace.csv" "$work/new/trace.csv" && fail "seeds 1 and 2 gave the same trace"
 
@@ -32,7 +33,7 @@ for signal in INT TERM; do
   for delay in 0.1 0.2 0.3 0.6 3; do
     rm -rf "$work/out"
     cp -r "$work/old" "$work/out"
-    "$cbfstl" run "$scenario" --duration 300 --out "$work/out" --seed 2 >"$work/stdout" \
+    "$cbfstl" run "$scenario" --duration 3000 --out "$work/out" --seed 2 >"$work/stdout" \
       2>"$work/stderr" &
     pid=$!
     sleep "$delay"

@@ -37,8 +37,8 @@ SampleRun sample_run(int steps) {
     r.user_distance = 1.2;
     r.detected = k >= 5;
     r.spec_clock = r.detected ? r.time - 0.1 : sim::kNaN;
-    r.min_barrier = {1.0, 0.8, 0.5, k == 37 ? -0.5 : 0.2};
-    r.term_rows = {3, 2, 4, 1};
+    r.min_barrier = {1.0, 0.8, 0.6, 0.5, k == 37 ? -0.5 : 0.2};
+    r.term_rows = {3, 2, 2, 4, 1};
     const bool in_view = k < 20 || k >= 30;
     r.fov_h1 = in_view ? 0.3 : -0.2;
     r.fov_h2 = 0.4;

@@ -27,11 +27,11 @@ AnticipationSettings straight(double horizon, double spread) {
 }
 
 int write_one(const PredictedPeopleTerm& term, const Eigen::Vector2d& robot, const Person& person,
-              BarrierSample& out, double t = 0.0) {
+              BarrierSample& out, const Eigen::Vector2d& velocity = Eigen::Vector2d::Zero()) {
   const std::array<Person, 1> people{person};
   TermInput input;
   input.x << robot.x(), robot.y(), 0.3;
-  input.t = t;
+  input.velocity = velocity;
   input.people = people;
   std::array<BarrierSample, 64> samples;
   const int written = term.write(input, samples);
@@ -140,9 +140,10 @@ TEST(PredictedPeopleTerm, AsksThePredictorItIsGiven) {
   PredictedPeopleTerm term(settings, {});
   const Person person{{0.0, 0.0}, {1.0, 0.0}, 0.25};
   BarrierSample s;
-  // Constant velocity: the robot at (0.5, 1.5) is 1.5 m off the straight path.
+  // Constant velocity: the robot at (0.5, 1.5) is 1.5 m off the straight path, 0.75 m off a
+  // collision course: the row is raised by 4 x 0.75.
   ASSERT_EQ(write_one(term, {0.5, 1.5}, person, s), 1);
-  EXPECT_NEAR(s.h, 1.5 - kClearance, kTol);
+  EXPECT_NEAR(s.h, 0.75 + 3.0, kTol);
   // Turning: the path reaches (0.5, 1.5) itself at its last point.
   const TurningPredictor turning;
   term.set_predictor(&turning);
@@ -150,7 +151,26 @@ TEST(PredictedPeopleTerm, AsksThePredictorItIsGiven) {
   EXPECT_NEAR(s.h, -kClearance, kTol);
   term.set_predictor(nullptr);  // back to constant velocity
   ASSERT_EQ(write_one(term, {0.5, 1.5}, person, s), 1);
-  EXPECT_NEAR(s.h, 1.5 - kClearance, kTol);
+  EXPECT_NEAR(s.h, 0.75 + 3.0, kTol);
+}
+
+TEST(PredictedPeopleTerm, OnlyPeopleOnACollisionCourseGetARow) {
+  const PredictedPeopleTerm term(straight(2.0, 0.0), {});
+  // A person crossing 2 m ahead along +y at 1 m/s, 1 m below the robot's line.
+  const Person crossing{{2.0, -1.0}, {0.0, 1.0}, 0.25};
+  BarrierSample s;
+  // Standing, the robot is 0 m from the person's path after 1 s: a row.
+  ASSERT_EQ(write_one(term, {2.0, 0.0}, crossing, s), 1);
+  EXPECT_NEAR(s.h, -kClearance, kTol);
+  // Driving on along +x at 1.5 m/s it has nearly passed when the person crosses: the closest
+  // approach, 0.31 s in, is 0.83 m, 0.08 m above the clearance, which raises the row by 4x.
+  ASSERT_EQ(write_one(term, {2.0, 0.0}, crossing, s, {1.5, 0.0}), 1);
+  const double miss = std::hypot(-1.5 / 3.25, -1.0 + 1.0 / 3.25) - kClearance;
+  EXPECT_NEAR(s.h, -kClearance + 4.0 * miss, 1e-9);
+  // 2 m further on, the person crosses far behind it (1.49 m off course): no row.
+  EXPECT_EQ(write_one(term, {4.0, 0.0}, crossing, s, {1.5, 0.0}), 0);
+  // Driving into the crossing at the person's pace, it is: a row.
+  EXPECT_EQ(write_one(term, {1.0, 0.0}, crossing, s, {1.0, 0.0}), 1);
 }
 
 TEST(AnticipationSettings, RejectsBadValuesNamingTheField) {

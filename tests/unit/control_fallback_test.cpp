@@ -54,9 +54,8 @@ TEST(ControllerFallback, PersonRunningInRelaxesOnlyItsOwnRow) {
   pull.dh_dx << 0.0, -1.0, 0.0;
   FixedBarrier stl(pull);
   controller.set_stl_barrier(&stl);
-  const std::vector<cbf::Person> people{
-      {Eigen::Vector2d(-1.2, 0.0), Eigen::Vector2d(3.0, 0.0)},
-      {Eigen::Vector2d(0.0, -1.0), Eigen::Vector2d::Zero()}};
+  const std::vector<cbf::Person> people{{Eigen::Vector2d(-1.2, 0.0), Eigen::Vector2d(3.0, 0.0)},
+                                        {Eigen::Vector2d(0.0, -1.0), Eigen::Vector2d::Zero()}};
   Observation obs;
   obs.people = people;
   StepResult result;
@@ -89,8 +88,7 @@ TEST(ControllerFallback, NeverClosesOnTheUserAndKeepsItsRow) {
   const Eigen::Vector2d to_user = obs.user->position;  // robot at the origin
   EXPECT_LE(v.dot(to_user), 1e-9);
   const cbf::Person user_as_person{obs.user->position, obs.user->velocity};
-  EXPECT_GE(people_row_margin(s, Eigen::Vector2d::Zero(), v, user_as_person,
-                              s.people.user_radius),
+  EXPECT_GE(people_row_margin(s, Eigen::Vector2d::Zero(), v, user_as_person, s.people.user_radius),
             -1e-7);
 }
 

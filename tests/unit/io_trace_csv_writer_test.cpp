@@ -48,8 +48,8 @@ sim::Trace two_records() {
   a.user_distance = 2.5;
   a.detected = false;
   a.spec_clock = kNaN;
-  a.min_barrier = {1.5, kInf, kInf, kInf};
-  a.term_rows = {1, 0, 0, 0};
+  a.min_barrier = {1.5, kInf, kInf, kInf, kInf};
+  a.term_rows = {1, 0, 0, 0, 0};
   a.fov_h1 = 0.75;
   a.fov_h2 = -0.125;
   a.status = control::StepStatus::kSolved;
@@ -68,8 +68,8 @@ sim::Trace two_records() {
   b.user_distance = 2.25;
   b.detected = true;
   b.spec_clock = 0.0;
-  b.min_barrier = {1.25, 0.5, 0.0625, -0.5};
-  b.term_rows = {1, 2, 2, 1};
+  b.min_barrier = {1.25, 0.5, 0.75, 0.0625, -0.5};
+  b.term_rows = {1, 2, 3, 2, 1};
   b.fov_h1 = 1.0;
   b.fov_h2 = 2.0;
   b.stl_slack = 0.5;
@@ -88,8 +88,9 @@ sim::Trace two_records() {
 const char* const kHeader =
     "time,robot.x,robot.y,robot.theta,robot.speed,robot.vx,robot.vy,robot.omega,u0,u1,u2,"
     "user.x,user.y,user.vx,user.vy,user.heading,user.distance,user.detected,"
-    "barrier.obstacles,barrier.people,barrier.fov,barrier.stl,"
-    "rows.obstacles,rows.people,rows.fov,rows.stl,fov.h1,fov.h2,slack.stl,slack.fov,status,"
+    "barrier.obstacles,barrier.people,barrier.anticipation,barrier.fov,barrier.stl,"
+    "rows.obstacles,rows.people,rows.anticipation,rows.fov,rows.stl,fov.h1,fov.h2,slack.stl,slack."
+    "fov,status,"
     "active,qp.iterations,people.observed,people.dropped,step_time_us,spec_clock,"
     "task.reach.active,task.reach.gamma,task.reach.robustness,task.reach.done,"
     "task.stay.active,task.stay.gamma,task.stay.robustness,task.stay.done\n";
@@ -111,12 +112,13 @@ std::string error_of(const sim::Trace& trace, std::span<const std::string> tasks
 }
 
 TEST(IoTraceCsvWriter, WritesEveryFieldOfTwoRecordsExactly) {
-  const std::string expected =
-      std::string(kHeader) +
-      "0,1,2,0.5,0.25,0.125,0.25,-0.375,0.25,-0.5,1,3,4,0.5,0,0,2.5,0,1.5,inf,inf,inf,1,0,0,0,"
-      "0.75,-0.125,0,0,0,2,7,1,0,12.5,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"
-      "0.02,1.005,2,0.49,0,0,0,0,0,0,0,2.9,4.1,-0.25,0.125,3,2.25,1,1.25,0.5,0.0625,-0.5,1,2,2,1,"
-      "1,2,0.5,0,1,3,12,2,1,-inf,0,1,-1,-0.75,1,1,0.25,0.375,0\n";
+  const std::string expected = std::string(kHeader) +
+                               "0,1,2,0.5,0.25,0.125,0.25,-0.375,0.25,-0.5,1,3,4,0.5,0,0,2.5,0,1.5,"
+                               "inf,inf,inf,inf,1,0,0,0,0,"
+                               "0.75,-0.125,0,0,0,2,7,1,0,12.5,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"
+                               "0.02,1.005,2,0.49,0,0,0,0,0,0,0,2.9,4.1,-0.25,0.125,3,2.25,1,1.25,"
+                               "0.5,0.75,0.0625,-0.5,1,2,3,2,1,"
+                               "1,2,0.5,0,1,3,12,2,1,-inf,0,1,-1,-0.75,1,1,0.25,0.375,0\n";
   EXPECT_EQ(csv(two_records()), expected);
 }
 
@@ -126,8 +128,8 @@ TEST(IoTraceCsvWriter, TheStepTimeColumnIsOptional) {
   EXPECT_NE(text.find(",people.dropped,spec_clock,"), std::string::npos);
   EXPECT_NE(text.find("\n0,1,2,0.5,"), std::string::npos);
   EXPECT_NE(text.find(",7,1,0,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"), std::string::npos) << text;
-  EXPECT_EQ(trace_columns(3, kTasks).size(), 44u);
-  EXPECT_EQ(trace_columns(3, kTasks, {.step_time = false}).size(), 43u);
+  EXPECT_EQ(trace_columns(3, kTasks).size(), 46u);
+  EXPECT_EQ(trace_columns(3, kTasks, {.step_time = false}).size(), 45u);
 }
 
 TEST(IoTraceCsvWriter, StatusIsWrittenAsItsCode) {
@@ -278,7 +280,7 @@ sim::Trace random_trace(std::uint32_t seed, int n) {
     r.user_heading = value();
     r.user_distance = std::abs(value());
     r.spec_clock = value();
-    r.min_barrier = {value(), value(), value(), value()};
+    r.min_barrier = {value(), value(), value(), value(), value()};
     r.fov_h1 = value();
     r.fov_h2 = value();
     r.stl_slack = value();

@@ -46,6 +46,9 @@ struct TermInput {
   double t = 0.0;                         ///< time [s]
   std::span<const Person> people{};       ///< moving people (the user excluded)
   const User* user = nullptr;             ///< the guided user, if perceived
+  /// The robot's planar velocity under its previous command, world frame [m/s] (zero at the
+  /// first step); for terms that look ahead.
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
 };
 
 /// A constraint term producing up to max_rows() barrier samples per step.

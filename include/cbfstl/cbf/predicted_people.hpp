@@ -6,15 +6,15 @@
 ///     h = min over s in [0, horizon] of ||p - P_j(s)|| - (D_j + spread ||v_j|| s),
 ///     D_j = r_j + R + d_safe,  dh/dx = [n^T, 0],  dh/dt = -n^T v_j,  n = (p - c) / ||p - c||,
 /// with c = P_j(s*) the minimising point of the polyline P_j (on the path itself, n is the
-/// normal to the person's left): a disc that grows as the prediction grows uncertain. The distance, not its square as in the hard rows: the squared
-/// distance's gradient vanishes on the path, exactly where the row must say which way to
-/// step. The path is taken to move with the
-/// person (dh/dt uses its velocity; exact for constant velocity, where P_j is a segment
-/// sliding at v_j). A person walking at the robot then puts the robot on its path long
-/// before the distance row binds, and the row asks the robot to step aside while it still
-/// can; a person crossing ahead makes it slow down or pass behind. These rows are soft (the
-/// controller gives them one slack): a path can cover the robot when nothing is wrong. The
-/// instantaneous people rows (cbf::PeopleTerm) stay the hard guarantee.
+/// normal to the person's left): a disc that grows as the prediction grows uncertain. The distance,
+/// not its square as in the hard rows: the squared distance's gradient vanishes on the path,
+/// exactly where the row must say which way to step. The path is taken to move with the person
+/// (dh/dt uses its velocity; exact for constant velocity, where P_j is a segment sliding at v_j). A
+/// person walking at the robot then puts the robot on its path long before the distance row binds,
+/// and the row asks the robot to step aside while it still can; a person crossing ahead makes it
+/// slow down or pass behind. These rows are soft (the controller gives them one slack): a path can
+/// cover the robot when nothing is wrong. The instantaneous people rows (cbf::PeopleTerm) stay the
+/// hard guarantee.
 
 #include "cbfstl/cbf/barrier.hpp"
 #include "cbfstl/cbf/people.hpp"
@@ -23,8 +23,11 @@
 namespace cbfstl::cbf {
 
 struct AnticipationSettings {
-  /// How far ahead each person's path is predicted [s], >= 0; 0 = no anticipating rows.
-  double horizon = 2.0;
+  /// How far ahead each person's path is predicted [s], >= 0; 0 = no anticipating rows, the
+  /// default: on the real-crowds suite 1.5 s buys fewer contacts (docs/evaluation.md) but it
+  /// also adds infeasible steps at a scripted crossing and reversal bursts in a few episodes,
+  /// so it is opt-in until those are understood.
+  double horizon = 0.0;
   /// Time between predicted points [s], > 0; the path has ceil(horizon / step) segments, at
   /// most kMaxPredictedPoints. For constant velocity one segment is exact.
   double step = 0.5;
@@ -40,10 +43,16 @@ struct AnticipationSettings {
 /// Points a predicted path may have after the person's current position.
 inline constexpr int kMaxPredictedPoints = 16;
 
-/// One row per perceived person (input order, at most people.max_people) whose predicted
-/// path passes nearer the robot than its current position does; a person whose nearest path
-/// point is where it stands adds nothing the hard row does not already hold. The user is
-/// never anticipated (it follows the robot, so its path points at it).
+/// One row per perceived person (input order, at most people.max_people) on or near a
+/// collision course with the robot: with the robot keeping its velocity (that of its previous
+/// command, TermInput::velocity) and the person following its predicted path, m is how far
+/// they stay outside the grown clearance within the horizon (the velocity-obstacle test;
+/// m < 0: they meet). The row's h is raised by 4 max(0, m), and a person more than 1 m off
+/// course adds no row: the path alone would make the robot wait at every crossing it would
+/// clear, and a row that appeared and vanished with the course would make it chatter.
+/// Nor does one whose nearest path point is where it stands (the hard row holds that). The
+/// user is never anticipated (it follows the robot, so its path points at it), nor a person
+/// with Person::anticipate false.
 class PredictedPeopleTerm final : public BarrierTerm {
  public:
   /// `people` gives the radii and margins (those of the hard rows) and the row capacity.

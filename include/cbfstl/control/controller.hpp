@@ -70,16 +70,18 @@ class Controller {
   bool validate_observation(const Observation& observation) const noexcept;
   std::span<const cbf::Person> nearest_people(const Observation& observation,
                                               int& dropped) noexcept;
-  /// The cost; `fallback`: only the input weight (stopping preferred) and the people slack.
+  /// The cost; `fallback`: no nominal (stopping preferred) and the people slack's weights.
   void build_cost(const Observation& observation, bool fallback) noexcept;
   /// The wheel box, the slack columns pinned to 0 and the speed cap.
   void build_bounds() noexcept;
   double max_yaw_rate() const noexcept;
+  /// The world-frame planar velocity the previous command gives at x (zero before the first).
+  Eigen::Vector2d previous_velocity(const model::State& x) const noexcept;
   /// Writes the term's rows; arc_dip_rate > 0 adds the sampled-data margin. The first
   /// `relaxable_rows` rows get the slack column (when >= 0), the rest are hard.
   void add_term_rows(const cbf::BarrierTerm& term, TermKind kind, const cbf::TermInput& input,
-                     double gain, int slack_column, double arc_dip_rate,
-                     StepResult& result, int relaxable_rows = kAllRows) noexcept;
+                     double gain, int slack_column, double arc_dip_rate, StepResult& result,
+                     int relaxable_rows = kAllRows) noexcept;
   /// The row "the robot's own velocity does not reduce its distance to the user".
   void add_no_closing_row(const model::State& x, const cbf::User& user) noexcept;
   /// The second QP of the relaxation ladder, after the first proved the hard rows conflict.

@@ -32,9 +32,10 @@ struct GuidingLegSettings {
   /// Simulated time after the guiding task's deadline [s], >= 0.
   double tail_time = 2.0;
   /// Each task window (reaching the leg start, guiding to its goal) is this times the shortest
-  /// one the pre-flight check accepts on an empty leg, rounded up to whole seconds, >= 1: the room a crowd's detours and waits may
-  /// take. 1.5, the social-navigation criterion "time to goal within 1.5 x the same episode
-  /// without people" (docs/evaluation.md); 1 asks for a straight run at the ramp's pace.
+  /// one the pre-flight check accepts on an empty leg, rounded up to whole seconds, >= 1: the room
+  /// a crowd's detours and waits may take. 1.5, the social-navigation criterion "time to goal
+  /// within 1.5 x the same episode without people" (docs/evaluation.md); 1 asks for a straight run
+  /// at the ramp's pace.
   double window_factor = 1.5;
   /// Throws cbfstl::Error `PREFIX.field = value: rule`.
   void validate(const std::string& prefix = "legs") const;

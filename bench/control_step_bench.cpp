@@ -83,6 +83,46 @@ void BM_ControllerStep(benchmark::State& state) {
   latency.report(state);
   state.counters["rows"] = controller.last_problem().num_rows();
 }
+// Steps where the hard rows conflict (the prioritised fallback, docs/design/controller.md):
+// the paper's world and user, and one person 0.9 m from the robot running at it at 2 m/s
+// (twice the cap) from a direction that turns by a golden angle each step.
+void BM_ControllerConflictStep(benchmark::State& state) {
+  const model::Omni3 robot;
+  control::ControllerSettings settings;
+  settings.sampling_period = 0.02;
+  control::Controller controller(robot, paper_world(), settings);
+  cbf::ReachGoalBarrierSettings goal;
+  goal.goal = Eigen::Vector2d(15.0, 0.0);
+  goal.gamma0 = 0.3 - 15.0 - 0.5;
+  goal.rate = 0.05;
+  cbf::ReachGoalBarrier barrier(goal);
+  controller.set_stl_barrier(&barrier);
+  const model::State x(1.0, 0.0, 0.0);
+  std::vector<cbf::Person> people(1);
+  control::StepResult result;
+  LatencyRecorder latency(1 << 20);
+  long conflicts = 0;
+  long steps = 0;
+  double angle = 0.0;
+  for (auto _ : state) {
+    angle += 2.399963;  // golden angle [rad]
+    const Eigen::Vector2d from(std::cos(angle), std::sin(angle));
+    people[0].position = x.head<2>() + 0.9 * from;
+    people[0].velocity = -2.0 * from;
+    control::Observation obs;
+    obs.time = 0.02 * static_cast<double>(steps);
+    obs.state = x;
+    obs.user = cbf::User{Eigen::Vector2d(-0.2, 0.0), Eigen::Vector2d::Zero()};
+    obs.people = people;
+    state.SetIterationTime(latency.time([&] { controller.step(obs, result); }));
+    conflicts += result.status == control::StepStatus::kInfeasible ? 1 : 0;
+    ++steps;
+  }
+  latency.report(state);
+  state.counters["conflict_share"] = static_cast<double>(conflicts) / static_cast<double>(steps);
+}
+BENCHMARK(BM_ControllerConflictStep)->Apply(fixed_iterations_from_env)->UseManualTime();
+
 BENCHMARK(BM_ControllerStep)
     ->Apply(fixed_iterations_from_env)
     ->ArgName("people")

@@ -318,11 +318,14 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
       settings_.sampling_period > 0.0
           ? 0.5 * max_yaw_rate() * reachable_speed_ * settings_.sampling_period
           : 0.0;
+  bool out_of_reach = false;  // a people row alone asks more than the cap allows
   if (separate_safety_rows_) {
     add_term_rows(obstacle_term_, TermKind::kObstacles, input, settings_.obstacle_gain, -1,
                   arc_dip_rate, result);
+    const int people_first = problem_.num_rows();
     add_term_rows(people_term_, TermKind::kPeople, input, settings_.person_gain, -1, arc_dip_rate,
                   result);
+    out_of_reach = any_row_out_of_reach(people_first, problem_.num_rows() - people_first);
     add_term_rows(anticipation_term_, TermKind::kAnticipation, input, settings_.anticipation_gain,
                   people_slack_column_, 0.0, result);
   }
@@ -333,7 +336,10 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
   add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_, 0.0,
                 result);
 
-  qp::Status qp_status = solver_.solve(problem_, qp_result_);
+  // A row no command under the cap can meet dooms the first QP, and proving that through the
+  // cone's multiplier costs tens of microseconds: go to the fallback at once.
+  qp::Status qp_status =
+      out_of_reach ? qp::Status::kInfeasible : solver_.solve(problem_, qp_result_);
   if (qp_status == qp::Status::kInfeasible) {
     qp_status = solve_fallback(obs, input, arc_dip_rate, result);
   }
@@ -392,8 +398,10 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
   // unchanged: one person walking in faster than the robot can retreat then does not loosen
   // the rows of the people around it. If that still conflicts, every people row gives way by
   // the least common amount.
+  // The capped stage is answered without the least-violation search (a conflict goes to the
+  // next stage); only the last stage, which answers whatever happens, searches.
   problem_.upper(people_slack_column_) = 0.0;
-  qp::Status status = fallback_solver_.solve(problem_, qp_result_);
+  qp::Status status = solver_.solve(problem_, qp_result_);
   if (status == qp::Status::kInfeasible && people_rows > 0) {
     problem_.upper(people_slack_column_) = kInfinity;
     status = fallback_solver_.solve(problem_, qp_result_);
@@ -405,6 +413,15 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
   }
   if (status == qp::Status::kInfeasible) result.fallback = Fallback::kLeastViolation;
   return status;
+}
+
+bool Controller::any_row_out_of_reach(int first, int count) const noexcept {
+  // As in cap_people_rows: alone, a people row can ask at most ||dh/dp|| reachable_speed().
+  for (int r = 0; r < count; ++r) {
+    const cbf::BarrierSample& s = samples_[static_cast<std::size_t>(r)];
+    if (problem_.b(first + r) > reachable_speed_ * s.dh_dx.head<2>().norm()) return true;
+  }
+  return false;
 }
 
 double Controller::cap_people_rows(int first, int count) noexcept {

@@ -90,6 +90,9 @@ class Controller {
   /// Lowers each of the `count` people rows from row `first` to what the robot could do for
   /// that row alone; returns the largest lowering (the fallback's first stage).
   double cap_people_rows(int first, int count) noexcept;
+  /// Whether one of the `count` people rows from row `first` asks more than the robot could do
+  /// for it alone under the cap (then the first QP cannot be feasible).
+  [[nodiscard]] bool any_row_out_of_reach(int first, int count) const noexcept;
   void fill_result(const model::State& x, StepResult& result) noexcept;
 
   static constexpr int kAllRows = 1 << 30;

@@ -329,12 +329,7 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
     add_term_rows(anticipation_term_, TermKind::kAnticipation, input, settings_.anticipation_gain,
                   people_slack_column_, 0.0, result);
   }
-  if (settings_.enable_fov) {
-    add_term_rows(fov_term_, TermKind::kFieldOfView, input, settings_.fov_gain, fov_slack_column_,
-                  0.0, result);
-  }
-  add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_, 0.0,
-                result);
+  add_soft_rows(input, result);
 
   // A row no command under the cap can meet dooms the first QP, and proving that through the
   // cone's multiplier costs tens of microseconds: go to the fallback at once.
@@ -387,19 +382,13 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
     capped = cap_people_rows(people_first, people_rows);
   }
   if (input.user != nullptr) add_no_closing_row(input.x, *input.user);
-  if (settings_.enable_fov) {
-    add_term_rows(fov_term_, TermKind::kFieldOfView, input, settings_.fov_gain, fov_slack_column_,
-                  0.0, result);
-  }
-  add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_, 0.0,
-                result);
+  add_soft_rows(input, result);
 
   // First each person's row asks no more than the robot can do for it alone, the others
   // unchanged: one person walking in faster than the robot can retreat then does not loosen
-  // the rows of the people around it. If that still conflicts, every people row gives way by
-  // the least common amount.
-  // The capped stage is answered without the least-violation search (a conflict goes to the
-  // next stage); only the last stage, which answers whatever happens, searches.
+  // the rows of the people around it. This stage is answered without the least-violation
+  // search; if it conflicts, every people row gives way by the least common amount, and that
+  // last stage, which answers whatever happens, searches.
   problem_.upper(people_slack_column_) = 0.0;
   qp::Status status = solver_.solve(problem_, qp_result_);
   if (status == qp::Status::kInfeasible && people_rows > 0) {
@@ -415,25 +404,34 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
   return status;
 }
 
+void Controller::add_soft_rows(const cbf::TermInput& input, StepResult& result) noexcept {
+  if (settings_.enable_fov) {
+    add_term_rows(fov_term_, TermKind::kFieldOfView, input, settings_.fov_gain, fov_slack_column_,
+                  0.0, result);
+  }
+  add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_, 0.0,
+                result);
+}
+
+double Controller::most_row_can_ask(int r) const noexcept {
+  // A people row reads a u >= b with a u = dh/dp . v (people rows do not depend on the
+  // heading; the drift is in b) and the speed cap allows any v with ||v|| <= reachable_speed().
+  return reachable_speed_ * samples_[static_cast<std::size_t>(r)].dh_dx.head<2>().norm();
+}
+
 bool Controller::any_row_out_of_reach(int first, int count) const noexcept {
-  // As in cap_people_rows: alone, a people row can ask at most ||dh/dp|| reachable_speed().
   for (int r = 0; r < count; ++r) {
-    const cbf::BarrierSample& s = samples_[static_cast<std::size_t>(r)];
-    if (problem_.b(first + r) > reachable_speed_ * s.dh_dx.head<2>().norm()) return true;
+    if (problem_.b(first + r) > most_row_can_ask(r)) return true;
   }
   return false;
 }
 
 double Controller::cap_people_rows(int first, int count) noexcept {
-  // A people row reads a u >= b with a u = dh/dp . v (people rows do not depend on the
-  // heading; the drift is in b) and the speed cap allows any v with ||v|| <= reachable_speed():
-  // alone, the row can ask at most ||dh/dp|| reachable_speed(). A hair below it, so the capped row
-  // keeps an interior point.
+  // A hair below what the row can ask alone, so the capped row keeps an interior point.
   constexpr double kReachableFraction = 0.999;
   double largest = 0.0;
   for (int r = 0; r < count; ++r) {
-    const cbf::BarrierSample& s = samples_[static_cast<std::size_t>(r)];
-    const double most = kReachableFraction * reachable_speed_ * s.dh_dx.head<2>().norm();
+    const double most = kReachableFraction * most_row_can_ask(r);
     double& b = problem_.b(first + r);
     if (b > most) {
       largest = std::max(largest, b - most);

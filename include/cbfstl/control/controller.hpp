@@ -90,6 +90,11 @@ class Controller {
   /// Lowers each of the `count` people rows from row `first` to what the robot could do for
   /// that row alone; returns the largest lowering (the fallback's first stage).
   double cap_people_rows(int first, int count) noexcept;
+  /// The FOV rows (when enabled) and the STL row, each group with its slack.
+  void add_soft_rows(const cbf::TermInput& input, StepResult& result) noexcept;
+  /// The most people row r of this step's samples can ask alone under the cap:
+  /// ||dh/dp|| reachable_speed().
+  [[nodiscard]] double most_row_can_ask(int r) const noexcept;
   /// Whether one of the `count` people rows from row `first` asks more than the robot could do
   /// for it alone under the cap (then the first QP cannot be feasible).
   [[nodiscard]] bool any_row_out_of_reach(int first, int count) const noexcept;

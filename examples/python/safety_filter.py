@@ -73,7 +73,7 @@ def run(steps, filtered, seed=4):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--steps", type=int, default=400, help="control steps (default 400)")
+    parser.add_argument("--steps", type=int, default=600, help="control steps (default 600)")
     args = parser.parse_args()
     for filtered in (False, True):
         closest, left, steps, statuses = run(args.steps, filtered)

@@ -367,6 +367,20 @@ void bind_controller(py::module_& m) {
           "fov_slack", [](const PyStepResult& r) { return r.result.fov_slack; },
           "Slack shared by the field-of-view rows (0 = met).")
       .def_property_readonly(
+          "anticipation_slack", [](const PyStepResult& r) { return r.result.anticipation_slack; },
+          "Slack shared by the anticipating people rows (0 = met; advice, not a requirement).")
+      .def_property_readonly(
+          "fallback",
+          [](const PyStepResult& r) { return std::string(control::to_string(r.result.fallback)); },
+          "What the fallback gave up when the hard rows conflicted: 'none', 'people_relaxed' "
+          "(the people rows, by people_slack) or 'least_violation'.")
+      .def_property_readonly(
+          "people_slack", [](const PyStepResult& r) { return r.result.people_slack; },
+          "How far the fallback relaxed the people rows [m^2 of barrier]; 0 otherwise.")
+      .def_property_readonly(
+          "escaping", [](const PyStepResult& r) { return r.result.escaping; },
+          "The step followed a standstill escape (controller.liveness) instead of the nominal.")
+      .def_property_readonly(
           "barriers", [](const PyStepResult& r) { return term_dict(r.result, false); },
           "Smallest barrier value per constraint term (+inf where it wrote no row), e.g. "
           "{'obstacles': 0.8, 'people': inf, 'fov': 0.2, 'stl': 1.5}.")

@@ -275,3 +275,22 @@ def violation(qp, u):
     for C, c, d in qp["cones"]:
         worst.append(np.linalg.norm(C @ u + c) - d)
     return max(worst)
+
+
+def test_standstill_escape_is_reported_and_reaches_the_goal():
+    # Two people standing 1 m apart close the way to the goal: the robot stands, then the
+    # liveness escape leads it round (docs/design/controller.md "Liveness").
+    robot = cbfstl.SingleIntegrator()
+    goal = cbfstl.ReachGoal([4.0, 0.0], gamma0=-4.0, rate=0.5)
+    c = cbfstl.Controller(robot, barrier=goal, enable_fov=False)
+    assert c.settings["liveness"]["enabled"] is True
+    people = np.array([[1.5, 0.5, 0.0, 0.0, 0.25], [1.5, -0.5, 0.0, 0.0, 0.25]])
+    x = np.zeros(3)
+    escaping = 0
+    for k in range(1500):
+        r = c.step(0.02 * k, x, people=people)
+        assert r.fallback == "none" and r.people_slack == 0.0
+        escaping += r.escaping
+        x = robot.integrate(x, r.command, 0.02)
+    assert escaping > 0
+    assert np.linalg.norm(x[:2] - [4.0, 0.0]) < 0.3

@@ -14,7 +14,7 @@ def run(source_dir, name, *args, cwd):
 
 
 def test_safety_filter(source_dir, tmp_path):
-    out = run(source_dir, "safety_filter.py", "--steps", "400", cwd=tmp_path)
+    out = run(source_dir, "safety_filter.py", "--steps", "600", cwd=tmp_path)
     alone, filtered = out.splitlines()
     # The naive policy alone walks into someone; filtered it never does, and still arrives.
     assert float(alone.split("person ")[1].split()[0]) < 0

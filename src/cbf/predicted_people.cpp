@@ -74,6 +74,10 @@ void AnticipationSettings::validate() const {
   if (!(std::isfinite(spread) && spread >= 0.0)) {
     throw Error("anticipation.spread = " + format_number(spread) + ": must be >= 0");
   }
+  if (!(std::isfinite(velocity_smoothing) && velocity_smoothing >= 0.0)) {
+    throw Error("anticipation.velocity_smoothing = " + format_number(velocity_smoothing) +
+                ": must be >= 0");
+  }
   if (!(std::isfinite(step) && step > 0.0)) {
     throw Error("anticipation.step = " + format_number(step) + ": must be > 0");
   }
@@ -85,9 +89,10 @@ void AnticipationSettings::validate() const {
 }
 
 PredictedPeopleTerm::PredictedPeopleTerm(const AnticipationSettings& settings,
-                                         const PeopleTermSettings& people)
+                                         const PeopleTermSettings& people, double hard_row_gain)
     : settings_((settings.validate(), settings)),
       people_((people.validate(), people)),
+      hard_row_gain_(hard_row_gain > 0.0 ? hard_row_gain : std::numeric_limits<double>::infinity()),
       points_(
           settings.horizon > 0.0
               ? std::max(1, static_cast<int>(std::ceil(settings.horizon / settings.step - 1e-9)))
@@ -114,7 +119,9 @@ int PredictedPeopleTerm::write(const TermInput& input,
   for (std::size_t j = 0; j < input.people.size() && j < capacity && k < out.size(); ++j) {
     const Person& person = input.people[j];
     if (!person.anticipate) continue;
-    const double clearance = person.radius + margin;
+    const double hard_clearance = person.radius + margin;
+    const double pass = person.velocity.norm() / hard_row_gain_;
+    const double clearance = std::sqrt(hard_clearance * hard_clearance + pass * pass);
     const double growth = settings_.spread * person.velocity.norm();
     predictor_->predict(person, input.t, step, predicted);
     // Off a collision course by m, the row is raised by kCourseGain m, and dropped where

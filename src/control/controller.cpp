@@ -1,9 +1,11 @@
 #include "cbfstl/control/controller.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "cbfstl/cbf/speed_cap.hpp"
 
@@ -17,6 +19,12 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// slack's, so the people rows give way only as far as the conflict forces them.
 constexpr double kPeopleSlackLinearWeight = 1e7;
 constexpr double kPeopleSlackQuadraticWeight = 1e5;
+/// While an escape leads (Liveness), its command is tracked with this weight over the input
+/// weight (the robot moves at 90 % of the escape speed), and the STL slack's weights are
+/// scaled by kEscapeStlScale: the task's row still pulls, but may lose ground for the few
+/// seconds the escape takes (a way round often starts away from the goal).
+constexpr double kEscapeWeight = 9.0;
+constexpr double kEscapeStlScale = 1e-3;
 
 bool finite2(const Eigen::Vector2d& v) noexcept {
   return std::isfinite(v.x()) && std::isfinite(v.y());
@@ -85,8 +93,9 @@ Controller::Controller(const model::RobotModel& model, cbf::StaticObstacles obst
       settings_((settings.validate(), settings)),
       obstacle_term_(std::move(obstacles), settings.obstacles),
       people_term_(settings.people),
-      anticipation_term_(settings.anticipation, settings.people),
+      anticipation_term_(settings.anticipation, settings.people, settings.person_gain),
       fov_term_(settings.fov),
+      liveness_(settings.liveness),
       num_inputs_(model.num_inputs()),
       stl_slack_column_(num_inputs_),
       fov_slack_column_(num_inputs_ + 1),
@@ -109,6 +118,7 @@ Controller::Controller(const model::RobotModel& model, cbf::StaticObstacles obst
   input_lower_ = model.input_lower();
   input_upper_ = model.input_upper();
   previous_input_.setZero(num_inputs_);
+  escape_input_.setZero(num_inputs_);
 }
 
 void Controller::set_stl_barrier(cbf::BarrierProvider* provider) noexcept {
@@ -162,30 +172,109 @@ std::span<const cbf::Person> Controller::nearest_people(const Observation& obs,
   return {people_buffer_.data(), capacity};
 }
 
-void Controller::build_cost(const Observation& obs, bool fallback) noexcept {
+void Controller::build_cost(const Observation& obs, bool fallback, bool escape) noexcept {
   const int n = problem_.num_variables();
   problem_.H.setZero(n, n);
   problem_.f.setZero(n);
-  // u^T Q u = 1/2 u^T (2Q) u; tracking adds w ||u - u_nom||^2. The fallback prefers stopping:
-  // the nominal does not pull it. It keeps the smoothing term: without it the command jumps
-  // between the fallback's and the normal step's answers and chatters.
-  const bool track = !fallback && obs.nominal.has_value() && settings_.nominal_weight > 0.0;
+  // u^T Q u = 1/2 u^T (2Q) u; tracking adds w ||u - u_target||^2, the target the nominal or,
+  // while escaping a standstill, the escape's command. The fallback prefers stopping: nothing
+  // pulls it. It keeps the smoothing term: without it the command jumps between the
+  // fallback's and the normal step's answers and chatters.
+  escape = escape && !fallback;
+  const model::Input* target =
+      escape ? &escape_input_ : (!fallback && obs.nominal ? &*obs.nominal : nullptr);
+  const double weight = escape ? kEscapeWeight * settings_.input_weight : settings_.nominal_weight;
+  const bool track = target != nullptr && weight > 0.0;
   // The first step after construction or reset() has no previous command to stay close to.
   const double smoothing = has_previous_input_ ? settings_.smoothing_weight : 0.0;
   const double input_curvature =
-      2.0 * (settings_.input_weight + (track ? settings_.nominal_weight : 0.0) + smoothing);
+      2.0 * (settings_.input_weight + (track ? weight : 0.0) + smoothing);
   for (int i = 0; i < num_inputs_; ++i) problem_.H(i, i) = input_curvature;
-  if (track) problem_.f.head(num_inputs_) = -2.0 * settings_.nominal_weight * (*obs.nominal);
+  if (track) problem_.f.head(num_inputs_) = -2.0 * weight * (*target);
   if (smoothing > 0.0) problem_.f.head(num_inputs_) -= 2.0 * smoothing * previous_input_;
-  problem_.H(stl_slack_column_, stl_slack_column_) = 2.0 * settings_.stl_slack_quadratic_weight;
+  const double stl_scale = escape ? kEscapeStlScale : 1.0;
+  problem_.H(stl_slack_column_, stl_slack_column_) =
+      2.0 * stl_scale * settings_.stl_slack_quadratic_weight;
   problem_.H(fov_slack_column_, fov_slack_column_) = 2.0 * settings_.fov_slack_quadratic_weight;
-  problem_.f(stl_slack_column_) = settings_.stl_slack_linear_weight;
+  problem_.f(stl_slack_column_) = stl_scale * settings_.stl_slack_linear_weight;
   problem_.f(fov_slack_column_) = settings_.fov_slack_linear_weight;
   problem_.H(people_slack_column_, people_slack_column_) =
       2.0 *
       (fallback ? kPeopleSlackQuadraticWeight : settings_.anticipation_slack_quadratic_weight);
   problem_.f(people_slack_column_) =
       fallback ? kPeopleSlackLinearWeight : settings_.anticipation_slack_linear_weight;
+}
+
+void Controller::add_heading_cost(const model::State& x) noexcept {
+  // Below this speed [m/s] the direction of travel says nothing; the heading is held.
+  constexpr double kMinTravelSpeed = 0.1;
+  // The wanted yaw rate: kTurnGain [1/s] times the heading error, at most kMaxTurnRate
+  // [rad/s]: a guide turning calmly, not spinning.
+  constexpr double kTurnGain = 2.0;
+  constexpr double kMaxTurnRate = 1.5;
+  // The weight makes the turn cost a quarter of the input cost of the same yaw rate: the
+  // robot turns at 3/4 of the wanted rate when nothing else asks, and a FOV row (exact
+  // penalty, 1e3 per metre) always outweighs it.
+  constexpr double kTurnWeight = 3.0;
+  if (recent_velocity_.norm() < kMinTravelSpeed) return;
+  const double travel = std::atan2(recent_velocity_.y(), recent_velocity_.x());
+  const double error = std::remainder(travel - x(2), 2.0 * std::numbers::pi);
+  const double wanted = std::clamp(kTurnGain * error, -kMaxTurnRate, kMaxTurnRate);
+  // omega = a u with a the yaw row of g; scale-free: w ||a||^2 = kTurnWeight input_weight.
+  double a2 = 0.0;
+  for (int i = 0; i < num_inputs_; ++i) a2 += g_(2, i) * g_(2, i);
+  if (!(a2 > 0.0)) return;  // the model cannot turn
+  const double w = kTurnWeight * settings_.input_weight / a2;
+  for (int i = 0; i < num_inputs_; ++i) {
+    for (int j = 0; j < num_inputs_; ++j) problem_.H(i, j) += 2.0 * w * g_(2, i) * g_(2, j);
+    problem_.f(i) -= 2.0 * w * wanted * g_(2, i);
+  }
+}
+
+bool Controller::escape_input_for(const Eigen::Vector2d& v) noexcept {
+  // Least squares over the inputs: (g^T g + ridge) u = g^T [v, 0]. The ridge, far below the
+  // entries, only keeps a model with fewer planar directions than inputs solvable.
+  using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, model::kMaxInputs,
+                               model::kMaxInputs>;
+  const Eigen::Vector3d twist(v.x(), v.y(), 0.0);
+  Square normal = g_.transpose() * g_;
+  const double ridge = 1e-12 * std::max(1.0, normal.trace());
+  normal.diagonal().array() += ridge;
+  const model::Input rhs = g_.transpose() * twist;
+  escape_input_ = normal.ldlt().solve(rhs);
+  return escape_input_.allFinite() &&
+         (g_.topRows<2>() * escape_input_ - v).norm() <= 1e-6 * (1.0 + v.norm());
+}
+
+bool Controller::plan_escape(const cbf::TermInput& input) noexcept {
+  if (!liveness_.escaping(input.t)) return false;
+  const LivenessSettings& live = liveness_.settings();
+  const auto terms = blockers();
+  const Eigen::Vector2d ahead = stl_progress_.normalized();
+  Eigen::Vector2d direction;
+  if (stl_progress_.isZero() || way_is_free(input, ahead, terms, live.clear_distance, samples_) ||
+      !choose_escape_direction(input, stl_progress_, terms, live.clear_distance, liveness_.side(),
+                               SideRule::kRequire, samples_, direction)) {
+    liveness_.stop();
+    return false;
+  }
+  return escape_input_for(std::min(live.escape_speed, reachable_speed_) * direction);
+}
+
+void Controller::update_liveness(const cbf::TermInput& input, const StepResult& result) noexcept {
+  if (!liveness_.observe(input.t, result.planar_speed, result.stl_slack > kSlackTolerance) ||
+      stl_progress_.isZero()) {
+    return;
+  }
+  // The first escape goes round on the side with the way most along the progress (ties to the
+  // right); later ones prefer the side the last took, so that the robot does not go back and
+  // forth in front of the same group.
+  Eigen::Vector2d direction;
+  if (choose_escape_direction(input, stl_progress_, blockers(), liveness_.settings().clear_distance,
+                              liveness_.side(), SideRule::kPrefer, samples_, direction)) {
+    const int side = side_of(stl_progress_, direction);
+    liveness_.start(input.t, side != 0 ? side : (liveness_.side() != 0 ? liveness_.side() : -1));
+  }
 }
 
 void Controller::build_bounds() noexcept {
@@ -210,6 +299,23 @@ Eigen::Vector2d Controller::previous_velocity(const model::State& x) const noexc
   const double c = std::cos(x(2));
   const double s = std::sin(x(2));
   return {c * twist(0) - s * twist(1), s * twist(0) + c * twist(1)};
+}
+
+const Eigen::Vector2d& Controller::update_recent_velocity(const model::State& x,
+                                                          double t) noexcept {
+  const Eigen::Vector2d last = previous_velocity(x);
+  const double tau = settings_.anticipation.velocity_smoothing;
+  if (!has_recent_velocity_ || tau <= 0.0) {
+    recent_velocity_ = last;
+  } else {
+    // An exponential average over time, not steps: the weight of the new sample follows the
+    // time since the last (0 for a repeated time, 1 after a long gap).
+    const double weight = std::clamp((t - recent_velocity_time_) / tau, 0.0, 1.0);
+    recent_velocity_ += weight * (last - recent_velocity_);
+  }
+  has_recent_velocity_ = true;
+  recent_velocity_time_ = t;
+  return recent_velocity_;
 }
 
 double Controller::max_yaw_rate() const noexcept {
@@ -298,6 +404,7 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
   result.people_dropped = 0;
   result.fallback = Fallback::kNone;
   result.people_slack = 0.0;
+  result.escaping = false;
   result.qp_status = qp::Status::kInvalidInput;
   if (!validate_observation(obs)) return fail(StepStatus::kInvalidInput, result);
 
@@ -306,11 +413,11 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
   drift_ = model_.drift(x);
 
   build_bounds();
-  build_cost(obs, false);
 
   int dropped = 0;
   const cbf::User* user = obs.user ? &*obs.user : nullptr;
-  const cbf::TermInput input{x, obs.time, nearest_people(obs, dropped), user, previous_velocity(x)};
+  const cbf::TermInput input{x, obs.time, nearest_people(obs, dropped), user,
+                             update_recent_velocity(x, obs.time)};
   result.people_dropped = dropped;
 
   // Hard rows get the sampled-data margin; see ControllerSettings::sampling_period.
@@ -330,6 +437,9 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
                   people_slack_column_, 0.0, result);
   }
   add_soft_rows(input, result);
+  result.escaping = plan_escape(input);
+  build_cost(obs, false, result.escaping);
+  if (settings_.heading == HeadingPolicy::kFaceMotion) add_heading_cost(x);
 
   // A row no command under the cap can meet dooms the first QP, and proving that through the
   // cone's multiplier costs tens of microseconds: go to the fallback at once.
@@ -353,6 +463,7 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
             result.stl_slack > kSlackTolerance || result.fov_slack > kSlackTolerance;
         result.status = relaxed ? StepStatus::kRelaxed : StepStatus::kSolved;
       }
+      update_liveness(input, result);
       return;
     case qp::Status::kIterationLimit:
       return fail(StepStatus::kSolverFailure, result);
@@ -366,7 +477,8 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
   // The terms' reports describe the rows of the QP that was solved: this one.
   result.terms = {};
   build_bounds();
-  build_cost(obs, true);
+  result.escaping = false;
+  build_cost(obs, true, false);
   int people_first = 0;
   int people_rows = 0;
   double capped = 0.0;  // the largest relaxation the capping below made
@@ -384,17 +496,14 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
   if (input.user != nullptr) add_no_closing_row(input.x, *input.user);
   add_soft_rows(input, result);
 
-  // First each person's row asks no more than the robot can do for it alone, the others
-  // unchanged: one person walking in faster than the robot can retreat then does not loosen
-  // the rows of the people around it. This stage is answered without the least-violation
-  // search; if it conflicts, every people row gives way by the least common amount, and that
-  // last stage, which answers whatever happens, searches.
-  problem_.upper(people_slack_column_) = 0.0;
-  qp::Status status = solver_.solve(problem_, qp_result_);
-  if (status == qp::Status::kInfeasible && people_rows > 0) {
-    problem_.upper(people_slack_column_) = kInfinity;
-    status = fallback_solver_.solve(problem_, qp_result_);
-  }
+  // Each person's row asks no more than the robot can do for it alone, the others unchanged:
+  // one person walking in faster than the robot can retreat then does not loosen the rows of
+  // the people around it. Where the capped rows still conflict, all of them give way by one
+  // common slack; its exact penalty keeps it at 0 wherever the capped rows can hold, so one
+  // QP answers both cases (proving the capped rows' conflict first and solving again cost the
+  // p99 of a conflict step: 15.5 us, against 10 us allowed).
+  if (people_rows > 0) problem_.upper(people_slack_column_) = kInfinity;
+  const qp::Status status = fallback_solver_.solve(problem_, qp_result_);
   if (status == qp::Status::kSolved) {
     result.fallback = Fallback::kPeopleRelaxed;
     result.people_slack = capped + std::max(0.0, qp_result_.u(people_slack_column_));
@@ -411,6 +520,10 @@ void Controller::add_soft_rows(const cbf::TermInput& input, StepResult& result) 
   }
   add_term_rows(stl_term_, TermKind::kStl, input, settings_.stl_gain, stl_slack_column_, 0.0,
                 result);
+  // The STL term writes last, so its sample is the first in samples_.
+  stl_progress_ = result.term(TermKind::kStl).rows > 0
+                      ? Eigen::Vector2d(samples_[0].dh_dx.head<2>())
+                      : Eigen::Vector2d::Zero();
 }
 
 double Controller::most_row_can_ask(int r) const noexcept {

@@ -47,6 +47,7 @@ void ControllerSettings::validate() const {
   people.validate();
   anticipation.validate();
   fov.validate();
+  liveness.validate();
   solver.validate();
 }
 

@@ -16,6 +16,7 @@
 #include "cbfstl/sim/crowd_models.hpp"
 #include "cbfstl/sim/folded_mission.hpp"
 #include "cbfstl/sim/metrics.hpp"
+#include "cbfstl/sim/recording_predictor.hpp"
 #include "cbfstl/sim/runner.hpp"
 #include "cbfstl/sim/spec_mission.hpp"
 #include "cbfstl/stl/formula.hpp"
@@ -126,6 +127,12 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
                      folded_mission ? static_cast<sim::Mission*>(folded_mission.get())
                                     : static_cast<sim::Mission*>(mission.get()));
   runner.set_crowd_motion(crowd_motion.get());
+  // The oracle predictor, for upper-bound experiments (controller.anticipation.predictor).
+  std::unique_ptr<sim::RecordingPredictor> predictor;
+  if (controller_settings.anticipation.predictor == cbf::PredictorKind::kRecording) {
+    predictor = std::make_unique<sim::RecordingPredictor>(scenario.crowd);
+    controller.set_people_predictor(predictor.get());
+  }
   std::unique_ptr<QpDump> dump;
   if (!options.dump_qp.empty()) {
     dump = std::make_unique<QpDump>(options.dump_qp);

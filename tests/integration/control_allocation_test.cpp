@@ -64,5 +64,40 @@ TEST(ControlAllocation, StepAllocatesNothingAfterWarmUp) {
   EXPECT_EQ(counter.count(), 1);
 }
 
+TEST(ControlAllocation, StandstillEscapeAllocatesNothing) {
+  // Two people close the way to the goal: the robot stands, the detector fires and the
+  // escape probes the free space and leads it round, all inside the counted steps.
+  const model::Omni3 robot;
+  control::ControllerSettings settings;
+  settings.enable_fov = false;
+  control::Controller controller(robot, {}, settings);
+  cbf::ReachGoalBarrierSettings goal;
+  goal.goal = Eigen::Vector2d(4.0, 0.0);
+  goal.gamma0 = -4.0;
+  goal.rate = 0.5;
+  cbf::ReachGoalBarrier barrier(goal);
+  controller.set_stl_barrier(&barrier);
+  const std::vector<cbf::Person> people = {{Eigen::Vector2d(1.5, 0.5), Eigen::Vector2d::Zero()},
+                                           {Eigen::Vector2d(1.5, -0.5), Eigen::Vector2d::Zero()}};
+  control::Observation obs;
+  obs.people = people;
+  control::StepResult result;
+  controller.step(obs, result);  // warm-up: the first step sizes nothing, but be fair
+  int escaping = 0;
+  long allocations = -1;
+  {
+    const AllocationCounter counter;
+    for (int k = 1; k < 1500; ++k) {
+      obs.time = 0.02 * k;
+      obs.state = robot.integrate(obs.state, result.input, 0.02);
+      controller.step(obs, result);
+      escaping += result.escaping ? 1 : 0;
+    }
+    allocations = counter.count();
+  }
+  EXPECT_GT(escaping, 0) << "the scene must make the robot escape";
+  EXPECT_EQ(allocations, 0) << "operator new called during control steps";
+}
+
 }  // namespace
 }  // namespace cbfstl

@@ -70,6 +70,25 @@ TEST(Runner, ReachesTheGoalSafelyAfterDetection) {
   EXPECT_FALSE(std::isnan(m.step_time_max_us));
 }
 
+TEST(Runner, TheDefaultAnticipatingControllerCrossesWithoutContact) {
+  // The default controller (anticipating rows on) yields to the crossing pedestrian beside
+  // the disc, where it is squeezed between the disc, the pedestrian and its own user: the
+  // fallback answers about 0.6 s there (docs/design/controller.md), and nobody is touched.
+  ReachScenario s;
+  control::ControllerSettings settings;
+  settings.max_speed = 1.0;
+  settings.sampling_period = 0.02;
+  ASSERT_GT(settings.anticipation.horizon, 0.0);
+  s.controller = std::make_unique<control::Controller>(s.omni, s.world.obstacles(), settings);
+  const Trace trace = run(s);
+  const CrowdRecord people = CrowdRecord::replay(s.crowd, trace);
+  const Metrics m = compute_metrics(trace, s.world, &people);
+  EXPECT_EQ(m.collision_steps, 0);
+  EXPECT_GT(m.min_pedestrian_clearance, 0.0);
+  EXPECT_EQ(m.failed_steps, 0);
+  EXPECT_LT((trace.back().robot.head<2>() - s.goal).norm(), 0.3);
+}
+
 TEST(Runner, TheRobotPositionIsTheExactFlowOfTheRecordedCommands) {
   ReachScenario s;
   s.runner.duration = 4.0;

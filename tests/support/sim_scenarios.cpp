@@ -15,6 +15,9 @@ ReachScenario::ReachScenario() {
   control::ControllerSettings settings;
   settings.max_speed = 1.0;
   settings.sampling_period = 0.02;
+  // The paper's controller: the runner tests pin its behaviour (a test that wants the
+  // anticipating rows replaces the controller).
+  settings.anticipation.horizon = 0.0;
   controller = std::make_unique<control::Controller>(omni, world.obstacles(), settings);
 
   cbf::ReachGoalBarrierSettings goal_settings;

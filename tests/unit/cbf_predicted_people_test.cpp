@@ -54,6 +54,32 @@ TEST(PredictedPeopleTerm, PersonWalkingAtTheRobotPutsItOnThePath) {
   EXPECT_NEAR(s.dh_dt, 0.0, kTol);  // the path slides along itself
 }
 
+TEST(PredictedPeopleTerm, ClearanceLeavesTheHardRowFeasibleWhereThePersonPasses) {
+  // With the hard rows' gain k = 2 and the person at 1.6 m/s, the row keeps the robot
+  // sqrt(D^2 + (1.6 / 2)^2) off the path, the lateral distance at which a standing robot's
+  // hard row 2 d ddot <= k (d^2 - D^2) holds all along the person's pass.
+  const double gain = 2.0;
+  const PredictedPeopleTerm term(straight(2.0, 0.0), {}, gain);
+  const Person walker{{0.0, 0.0}, {1.6, 0.0}, 0.25};
+  const double pass = std::sqrt(kClearance * kClearance + 0.8 * 0.8);
+  BarrierSample s;
+  ASSERT_EQ(write_one(term, {1.5, 0.5}, walker, s), 1);
+  EXPECT_NEAR(s.h, 0.5 - pass, kTol);
+  // The claim itself: at lateral distance `pass` the hard row's demand along the pass,
+  // d ddot - k/2 (d^2 - D^2) with the robot standing, never exceeds 0.
+  double worst = -1e9;
+  for (double a = -3.0; a <= 3.0; a += 1e-3) {  // the person's along-track offset
+    const double d2 = a * a + pass * pass;
+    const double closing = -1.6 * a;  // d ddot = (p - o) . (-v_o) for a robot at (0, pass)
+    worst = std::max(worst, closing - 0.5 * gain * (d2 - kClearance * kClearance));
+  }
+  EXPECT_LE(worst, 1e-9);
+  // Nearer than that, the pass makes the hard row ask more than standing gives.
+  const double nearer = pass - 0.05;
+  const double a = -1.6 / gain;  // approaching, where the margin is smallest
+  EXPECT_GT(-1.6 * a - 0.5 * gain * (a * a + nearer * nearer - kClearance * kClearance), 0.0);
+}
+
 TEST(PredictedPeopleTerm, NoRowWhereTheNearestPointIsThePersonItself) {
   const PredictedPeopleTerm term(straight(2.0, 0.3), {});
   BarrierSample s;

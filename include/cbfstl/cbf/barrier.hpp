@@ -46,8 +46,9 @@ struct TermInput {
   double t = 0.0;                         ///< time [s]
   std::span<const Person> people{};       ///< moving people (the user excluded)
   const User* user = nullptr;             ///< the guided user, if perceived
-  /// The robot's planar velocity under its previous command, world frame [m/s] (zero at the
-  /// first step); for terms that look ahead.
+  /// The robot's recent planar velocity, world frame [m/s]: its commands averaged over
+  /// AnticipationSettings::velocity_smoothing (zero at the first step); for terms that look
+  /// ahead.
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
 };
 

@@ -20,6 +20,7 @@
 #include "cbfstl/cbf/people.hpp"
 #include "cbfstl/cbf/predicted_people.hpp"
 #include "cbfstl/cbf/stl_barrier.hpp"
+#include "cbfstl/control/liveness.hpp"
 #include "cbfstl/control/settings.hpp"
 #include "cbfstl/control/step_result.hpp"
 #include "cbfstl/model/robot_model.hpp"
@@ -61,9 +62,13 @@ class Controller {
 
   /// Makes the next solve start cold (e.g. after a jump in time) and forgets the previous
   /// command (ControllerSettings::smoothing_weight has nothing to hold on to until the next).
+  /// Also forgets a standstill and any escape from it.
   void reset() noexcept {
     solver_.reset();
+    fallback_solver_.reset();
     has_previous_input_ = false;
+    has_recent_velocity_ = false;
+    liveness_.reset();
   }
 
  private:
@@ -71,12 +76,32 @@ class Controller {
   std::span<const cbf::Person> nearest_people(const Observation& observation,
                                               int& dropped) noexcept;
   /// The cost; `fallback`: no nominal (stopping preferred) and the people slack's weights.
-  void build_cost(const Observation& observation, bool fallback) noexcept;
+  /// `escape` (not with fallback): escape_input_ replaces the nominal and the STL slack is
+  /// made cheap (Liveness).
+  void build_cost(const Observation& observation, bool fallback, bool escape) noexcept;
+  /// HeadingPolicy::kFaceMotion: adds w (omega - omega_wanted)^2 to the cost, omega the
+  /// command's yaw rate, turning towards the recent direction of travel.
+  void add_heading_cost(const model::State& x) noexcept;
+  /// The input closest (least squares) to moving at world-frame planar velocity v without
+  /// turning, into escape_input_; false if the model cannot move in the plane.
+  bool escape_input_for(const Eigen::Vector2d& v) noexcept;
+  /// While an escape is under way (Liveness): this step's escape command into escape_input_,
+  /// or false when the escape ends here (the way ahead is free, or no way round is).
+  bool plan_escape(const cbf::TermInput& input) noexcept;
+  /// After a solved step: feeds the standstill detector and starts an escape when it fires.
+  void update_liveness(const cbf::TermInput& input, const StepResult& result) noexcept;
+  /// What blocks the robot, for probing free space: obstacles and people, the user included.
+  [[nodiscard]] std::array<const cbf::BarrierTerm*, 2> blockers() const noexcept {
+    return {&obstacle_term_, &people_term_};
+  }
   /// The wheel box, the slack columns pinned to 0 and the speed cap.
   void build_bounds() noexcept;
   double max_yaw_rate() const noexcept;
   /// The world-frame planar velocity the previous command gives at x (zero before the first).
   Eigen::Vector2d previous_velocity(const model::State& x) const noexcept;
+  /// Folds the previous command's velocity at x into the recent velocity the anticipating
+  /// rows read (AnticipationSettings::velocity_smoothing) and returns it.
+  const Eigen::Vector2d& update_recent_velocity(const model::State& x, double t) noexcept;
   /// Writes the term's rows; arc_dip_rate > 0 adds the sampled-data margin. The first
   /// `relaxable_rows` rows get the slack column (when >= 0), the rest are hard.
   void add_term_rows(const cbf::BarrierTerm& term, TermKind kind, const cbf::TermInput& input,
@@ -110,6 +135,7 @@ class Controller {
   cbf::PredictedPeopleTerm anticipation_term_;
   cbf::FieldOfViewTerm fov_term_;
   cbf::StlBarrierTerm stl_term_;
+  Liveness liveness_;
 
   bool separate_safety_rows_ = true;
   int num_inputs_;
@@ -123,6 +149,12 @@ class Controller {
   double reachable_speed_;       // reachable_speed(), fixed at construction
   model::Input previous_input_;  // the last step's command (smoothing_weight)
   bool has_previous_input_ = false;
+  Eigen::Vector2d recent_velocity_ = Eigen::Vector2d::Zero();
+  double recent_velocity_time_ = 0.0;
+  bool has_recent_velocity_ = false;
+  model::Input escape_input_;  // this step's escape command (Liveness), when escaping
+  // The STL row's dh/dp this step (zero without a row): the way the task wants to go.
+  Eigen::Vector2d stl_progress_ = Eigen::Vector2d::Zero();
 
   // Per-step storage, sized at construction.
   model::InputMatrix g_;

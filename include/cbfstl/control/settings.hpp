@@ -7,9 +7,16 @@
 #include "cbfstl/cbf/obstacles.hpp"
 #include "cbfstl/cbf/people.hpp"
 #include "cbfstl/cbf/predicted_people.hpp"
+#include "cbfstl/control/liveness.hpp"
 #include "cbfstl/qp/solver.hpp"
 
 namespace cbfstl::control {
+
+/// How the robot's heading is chosen (docs/design/controller.md "Heading").
+enum class HeadingPolicy {
+  kFixed,       ///< the paper: nothing asks for a turn; only the FOV rows may turn the robot
+  kFaceMotion,  ///< the cost also asks the robot to turn towards its direction of travel
+};
 
 struct ControllerSettings {
   /// Weight of the input cost u^T Q u with Q = input_weight * I [1/(input unit)^2]. The paper
@@ -53,6 +60,11 @@ struct ControllerSettings {
   /// h >= 0 holds at every sample, not only in continuous time (beyond the paper).
   double sampling_period = 0.0;
 
+  /// fixed (the default, as the paper) or face_motion: a guide that walks sideways looks odd,
+  /// so the robot may turn to face where it goes, as far as the FOV rows allow (the turn is
+  /// asked for in the cost, below the FOV rows' slack).
+  HeadingPolicy heading = HeadingPolicy::kFixed;
+
   /// Enforce the field-of-view rows when a user is perceived.
   bool enable_fov = true;
 
@@ -74,6 +86,9 @@ struct ControllerSettings {
   /// (cbf::PredictedPeopleTerm; horizon 0 = off).
   cbf::AnticipationSettings anticipation;
   cbf::FieldOfViewSettings fov;
+  /// Detecting a standstill while the specification asks for progress, and leaving it
+  /// (control::Liveness; on by default).
+  LivenessSettings liveness;
   /// The step reads the QP's answer, never its dual certificate: off by default.
   qp::SolverSettings solver{.certificate = false};
 

@@ -78,6 +78,9 @@ struct StepResult {
   /// How far the fallback relaxed the people rows (Fallback::kPeopleRelaxed), in barrier
   /// units [m^2]; 0 otherwise.
   double people_slack = 0.0;
+  /// The step's cost followed a standstill escape (control::Liveness) instead of the nominal,
+  /// with the STL row's slack made cheap; every hard row held as usual.
+  bool escaping = false;
   std::array<TermReport, kNumTermKinds> terms{};
   std::array<ActiveRow, qp::kMaxVariables + qp::kMaxCones> active{};
   int num_active = 0;

@@ -39,6 +39,14 @@ inline constexpr std::array<std::pair<std::string_view, stl::BarrierPolicy>, 2> 
 inline constexpr std::array<std::pair<std::string_view, stl::RampShape>, 2> kRampShapeNames{
     {{"linear", stl::RampShape::kLinear}, {"exponential", stl::RampShape::kExponential}}};
 
+inline constexpr std::array<std::pair<std::string_view, control::HeadingPolicy>, 2>
+    kHeadingPolicyNames{{{"fixed", control::HeadingPolicy::kFixed},
+                         {"face_motion", control::HeadingPolicy::kFaceMotion}}};
+
+inline constexpr std::array<std::pair<std::string_view, cbf::PredictorKind>, 2> kPredictorNames{
+    {{"constant_velocity", cbf::PredictorKind::kConstantVelocity},
+     {"recording", cbf::PredictorKind::kRecording}}};
+
 /// S is T or const T.
 template <class S, class T>
 concept SettingsOf = std::same_as<std::remove_const_t<S>, T>;
@@ -77,6 +85,8 @@ void visit(V& v, S& s) {
   v.field("horizon", s.horizon);
   v.field("step", s.step);
   v.field("spread", s.spread);
+  v.field("velocity_smoothing", s.velocity_smoothing);
+  v.choice("predictor", s.predictor, kPredictorNames);
 }
 
 template <class V, SettingsOf<cbf::FieldOfViewSettings> S>
@@ -86,6 +96,16 @@ void visit(V& v, S& s) {
   v.field("distance_band", s.distance_band);
   v.field("min_distance", s.min_distance);
   v.field("max_distance", s.max_distance);
+}
+
+template <class V, SettingsOf<control::LivenessSettings> S>
+void visit(V& v, S& s) {
+  v.field("enabled", s.enabled);
+  v.field("stop_speed", s.stop_speed);
+  v.field("detect_time", s.detect_time);
+  v.field("clear_distance", s.clear_distance);
+  v.field("escape_speed", s.escape_speed);
+  v.field("max_escape_time", s.max_escape_time);
 }
 
 template <class V, SettingsOf<qp::SolverSettings> S>
@@ -109,6 +129,7 @@ void visit(V& v, S& s) {
   v.field("fov_margin", s.fov_margin);
   v.field("max_speed", s.max_speed);
   v.field("sampling_period", s.sampling_period);
+  v.choice("heading", s.heading, kHeadingPolicyNames);
   v.field("enable_fov", s.enable_fov);
   v.field("stl_slack_linear_weight", s.stl_slack_linear_weight);
   v.field("stl_slack_quadratic_weight", s.stl_slack_quadratic_weight);
@@ -120,6 +141,7 @@ void visit(V& v, S& s) {
   v.section("people", s.people);
   v.section("anticipation", s.anticipation);
   v.section("fov", s.fov);
+  v.section("liveness", s.liveness);
   v.section("solver", s.solver);
 }
 

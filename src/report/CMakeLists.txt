@@ -14,6 +14,7 @@ set(_styles ${_uplot}/uPlot.min.css ${_web}/src/report.css)
 set(_libraries ${_uplot}/uPlot.iife.min.js)
 set(_scripts
   ${_web}/src/format.js
+  ${_web}/src/label_layout.js
   ${_web}/src/run_data.js
   ${_web}/src/playback.js
   ${_web}/src/scene_view.js

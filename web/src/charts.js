@@ -66,13 +66,14 @@ function chartDefinitions(run) {
     {
       id: "distance",
       title: "Robot–user distance",
-      help: "The FOV distance band [d_min, d_max] and the detection range.",
+      help: "The FOV distance band [d_min, d_max] (shaded green) and the detection range.",
       series: [{ col: "user.distance", label: "distance", color: COLORS.user, width: 2 }],
       limits: [
         { value: fov.distance_band ? fov.min_distance : null, color: "#2f9e44", label: "d_min" },
         { value: fov.distance_band ? fov.max_distance : null, color: "#2f9e44", label: "d_max" },
         { value: scene.user.detection_range, color: "#868e96", label: "detection range", dash: [2, 3] },
       ],
+      bands: fov.distance_band ? [{ from: fov.min_distance, to: fov.max_distance, color: "#2f9e44", alpha: 0.14, label: "FOV distance band" }] : [],
       windows,
       yLabel: "m",
     },
@@ -122,6 +123,21 @@ function chartDefinitions(run) {
   ];
 }
 
+/**
+ * The y range of a chart: its data's, widened to take in every limit line and band it draws, so
+ * that a reader sees how far the data stays from them (the wheel speeds from their box).
+ */
+function rangeWithLimits(def) {
+  const values = [...(def.limits || []).map((l) => l.value), ...(def.bands || []).flatMap((b) => [b.from, b.to])];
+  const extra = values.filter((v) => v !== null && v !== undefined && Number.isFinite(v));
+  return (u, dataMin, dataMax) => {
+    const lows = [dataMin, ...extra].filter((v) => v !== null && Number.isFinite(v));
+    const highs = [dataMax, ...extra].filter((v) => v !== null && Number.isFinite(v));
+    if (lows.length === 0) return [0, 1];
+    return uPlot.rangeNum(Math.min(...lows), Math.max(...highs), 0.1, true);
+  };
+}
+
 class Charts {
   constructor(container, run, playback) {
     this.container = container;
@@ -156,7 +172,7 @@ class Charts {
     const axes = [{ label: "t [s]", size: 36 }];
     if (def.axes) axes.push(...def.axes);
     else axes.push({ label: def.yLabel, size: 56 });
-    const scales = { x: { time: false }, ...(def.scales || {}) };
+    const scales = { x: { time: false }, ...(def.axes ? {} : { y: { range: rangeWithLimits(def) } }), ...(def.scales || {}) };
     return {
       width,
       height: CHART_HEIGHT,
@@ -179,7 +195,9 @@ class Charts {
         })),
       ],
       plugins: [
+        labelLayoutPlugin(),
         ...(def.windows && def.windows.length ? [windowsPlugin(def.windows)] : []),
+        ...(def.bands ? [bandsPlugin(def.bands)] : []),
         limitsPlugin(def.limits || []),
         eventsPlugin(this.groups),
         playheadPlugin(this.playback),
@@ -206,6 +224,22 @@ class Charts {
       const width = plot.cbfstlBox.clientWidth;
       if (width > 0 && width !== plot.width) plot.setSize({ width, height: CHART_HEIGHT });
     }
+  }
+
+  /** Per chart, as last drawn (CSS px in its canvas): the plot area, labels, limits, bands. */
+  layout() {
+    return this.plots.map((plot) => {
+      const ratio = uPlot.pxRatio;
+      const { left, top, width, height } = plot.bbox;
+      return {
+        id: plot.cbfstlId,
+        plot: { x: left / ratio, y: top / ratio, w: width / ratio, h: height / ratio },
+        canvas: { w: plot.ctx.canvas.width / ratio, h: plot.ctx.canvas.height / ratio },
+        labels: plot.cbfstlLabels ? plot.cbfstlLabels.placed : [],
+        limits: plot.cbfstlLimits || [],
+        bands: plot.cbfstlBands || [],
+      };
+    });
   }
 
   /** Per chart: its id and how many finite points it draws (for the browser test). */

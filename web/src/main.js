@@ -74,6 +74,7 @@ function main() {
     /** Time, play state and the robot's screen position now (CSS px in the canvas). */
     state: () => ({ time: playback.time, playing: playback.playing, robot: view.robotScreenPosition(), frames: run.frames.time.length }),
     chartStats: () => charts.stats(),
+    chartLayout: () => charts.layout(),
     drawNow,
     timings,
   };

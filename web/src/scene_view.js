@@ -74,6 +74,7 @@ class SceneView {
     ctx.fillRect(0, 0, this.width, this.height);
     this.updateView(state);
     this.hitItems = [];
+    this.labels = [];
     this.drawGrid();
     this.drawRegions();
     this.drawObstacles();
@@ -83,6 +84,7 @@ class SceneView {
     this.drawPedestrians(state);
     this.drawUser(state);
     this.drawRobot(state);
+    this.drawLabels();
     this.drawScaleBar();
   }
 
@@ -132,18 +134,46 @@ class SceneView {
     ctx.fill();
   }
 
-  label(text, x, y, color, dx = 0, dy = 0, font = "12px system-ui, sans-serif") {
+  /**
+   * Asks for a label at world point (x, y), `clear` px from it; drawn last, over everything, by
+   * drawLabels in `priority` order (lower first). An optional label is left out when it finds
+   * no free place; the others are drawn at their preferred place even then.
+   */
+  label(text, x, y, color, { clear = 0, font = "12px system-ui, sans-serif", priority = 5, optional = false } = {}) {
+    this.labels.push({ text, ax: this.sx(x), ay: this.sy(y), color, clear, font, priority, optional });
+  }
+
+  /** Lays out the labels asked for in this frame so that none covers another, and draws them. */
+  drawLabels() {
     const ctx = this.ctx;
-    ctx.font = font;
+    const layout = new LabelLayout({ x: 0, y: 0, w: this.width, h: this.height });
+    // The robot's and the user's discs stay visible: no other label covers them.
+    for (const item of this.hitItems) {
+      if (item.kind === "robot" || item.kind === "user") layout.block({ x: item.x - item.r, y: item.y - item.r, w: 2 * item.r, h: 2 * item.r });
+    }
+    const ordered = [...this.labels].sort((a, b) => a.priority - b.priority);
     ctx.textAlign = "center";
     ctx.textBaseline = "middle";
-    const px = this.sx(x) + dx;
-    const py = this.sy(y) + dy;
-    ctx.lineWidth = 3;
-    ctx.strokeStyle = "rgba(255, 255, 255, 0.85)";
-    ctx.strokeText(text, px, py);
-    ctx.fillStyle = color;
-    ctx.fillText(text, px, py);
+    for (const l of ordered) {
+      ctx.font = l.font;
+      const w = Math.ceil(ctx.measureText(l.text).width) + 4;
+      const h = 15;
+      const candidates = labelCandidates(l.ax, l.ay, w, h, l.clear);
+      let box = layout.place(candidates, { text: l.text });
+      if (!box && l.optional) continue;
+      if (!box) {
+        box = candidates[0];
+        layout.placed.push({ text: l.text, ...box, overlaps: true });
+      }
+      const px = box.x + box.w / 2;
+      const py = box.y + box.h / 2;
+      ctx.lineWidth = 3;
+      ctx.strokeStyle = "rgba(255, 255, 255, 0.85)";
+      ctx.strokeText(l.text, px, py);
+      ctx.fillStyle = l.color;
+      ctx.fillText(l.text, px, py);
+    }
+    this.labelBoxes = layout.placed;
   }
 
   drawGrid() {
@@ -171,7 +201,7 @@ class SceneView {
       const n = region.vertices.length;
       const cx = region.vertices.reduce((s, v) => s + v[0], 0) / n;
       const cy = region.vertices.reduce((s, v) => s + v[1], 0) / n;
-      this.label(region.name, cx, cy, COLORS.region, 0, 0, "italic 12px system-ui, sans-serif");
+      this.label(region.name, cx, cy, COLORS.region, { font: "italic 12px system-ui, sans-serif", priority: 3 });
       this.hitItems.push({ kind: "region", x: this.sx(cx), y: this.sy(cy), r: 30, name: region.name });
     }
   }
@@ -218,7 +248,7 @@ class SceneView {
       ctx.closePath();
       ctx.fill();
       this.arrow(place.x, place.y, 0.6 * Math.cos(place.theta), 0.6 * Math.sin(place.theta), COLORS.place, 1.5);
-      this.label(place.name, place.x, place.y, COLORS.place, 0, -15, "bold 12px system-ui, sans-serif");
+      this.label(place.name, place.x, place.y, COLORS.place, { clear: 8, font: "bold 12px system-ui, sans-serif", priority: 2 });
       this.hitItems.push({ kind: "place", x: px, y: py, r: 10, name: place.name, detail: `x ${formatNumber(place.x)} m, y ${formatNumber(place.y)} m, heading ${formatDegrees(place.theta)}` });
     }
   }
@@ -313,7 +343,7 @@ class SceneView {
       ctx.fillStyle = withAlpha(COLORS.pedestrian, 0.75);
       ctx.fill();
       this.arrow(p.x, p.y, p.vx, p.vy, COLORS.pedestrian, 1.5);
-      if (this.scale > 12) this.label(info.name, p.x, p.y, COLORS.pedestrian, 0, -(info.radius * this.scale + 9), "11px system-ui, sans-serif");
+      if (this.scale > 12) this.label(info.name, p.x, p.y, COLORS.pedestrian, { clear: info.radius * this.scale + 2, font: "11px system-ui, sans-serif", priority: 4, optional: true });
       this.hitItems.push({ kind: "pedestrian", index: i, x: this.sx(p.x), y: this.sy(p.y), r: Math.max(8, info.radius * this.scale), name: info.name, p });
     });
   }
@@ -335,7 +365,7 @@ class SceneView {
       this.line(user.x, user.y, user.x + radius * Math.cos(user.heading), user.y + radius * Math.sin(user.heading));
     }
     this.arrow(user.x, user.y, user.vx || 0, user.vy || 0, COLORS.user, 2);
-    this.label("user", user.x, user.y, COLORS.user, 0, radius * this.scale + 10, "bold 12px system-ui, sans-serif");
+    this.label("user", user.x, user.y, COLORS.user, { clear: Math.max(10, radius * this.scale) + 2, font: "bold 12px system-ui, sans-serif", priority: 1 });
     this.hitItems.push({ kind: "user", x: this.sx(user.x), y: this.sy(user.y), r: Math.max(10, radius * this.scale), name: "user" });
   }
 
@@ -375,7 +405,7 @@ class SceneView {
     const vx = robot.vx || 0;
     const vy = robot.vy || 0;
     this.arrow(robot.x, robot.y, c * vx - s * vy, s * vx + c * vy, "#a33a00", 2.5);
-    this.label("robot", robot.x, robot.y, COLORS.robot, 0, -(radius * this.scale + 12), "bold 12px system-ui, sans-serif");
+    this.label("robot", robot.x, robot.y, COLORS.robot, { clear: Math.max(10, radius * this.scale) + 2, font: "bold 12px system-ui, sans-serif", priority: 0 });
     this.hitItems.push({ kind: "robot", x: this.sx(robot.x), y: this.sy(robot.y), r: Math.max(10, radius * this.scale), name: "robot" });
   }
 

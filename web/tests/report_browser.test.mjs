@@ -1,7 +1,9 @@
 // Browser test of a cbfstl report: opens report.html in Debian's chromium (headless, no
 // network: every request that is not file:// is aborted and counted as a failure) and checks
 // what a reader relies on: the scene is drawn, play advances the time, scrubbing moves the
-// robot, every chart has data, hovering shows values, and nothing logs an error. Saves
+// robot, every chart has data, hovering shows values, a click on a chart moves the animation,
+// labels are legible (none overprints another, limit lines and bands are inside the plots), and
+// nothing logs an error. Saves
 // screenshots (first screen and whole page) as artifacts and prints the load time.
 //
 //   node web/tests/report_browser.test.mjs REPORT.html SCREENSHOT.png [--loads N] [--max-load-ms MS]
@@ -21,6 +23,18 @@ const loadCount = loadsIndex >= 0 ? Number(args[loadsIndex + 1]) : 1;
 if (!reportPath || !screenshotPath) {
   console.error("usage: report_browser.test.mjs REPORT.html SCREENSHOT.png [--loads N] [--max-load-ms MS]");
   process.exit(2);
+}
+
+/** The first two boxes {x, y, w, h} of `boxes` that overlap, or null. */
+function firstIntersection(boxes) {
+  for (let i = 0; i < boxes.length; i++) {
+    for (let j = i + 1; j < boxes.length; j++) {
+      const a = boxes[i];
+      const b = boxes[j];
+      if (a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h) return [a, b];
+    }
+  }
+  return null;
 }
 
 let passed = 0;
@@ -156,6 +170,49 @@ try {
   const wanted = before.time + 0.25 * ((await page.evaluate(() => window.cbfstlReport.playback.endTime)) - before.time);
   check("a click on a chart moves the animation there", Math.abs(clicked.time - wanted) < 0.02 * wanted + 0.5, `t = ${clicked.time.toFixed(1)} s, expected about ${wanted.toFixed(1)} s`);
   await page.evaluate(() => window.scrollTo(0, 0));
+
+  // Legibility of the charts: no two labels (task names, limit labels) overprint, each inside
+  // its canvas; every limit line is inside the plotted range; the FOV distance band is shaded.
+  const layouts = await page.evaluate(() => window.cbfstlReport.chartLayout());
+  for (const chart of layouts) {
+    const clash = firstIntersection(chart.labels);
+    check(`chart ${chart.id}: labels do not overprint`, clash === null && chart.labels.every((l) => !l.overlaps), clash ? `"${clash[0].text}" and "${clash[1].text}"` : `${chart.labels.length} labels`);
+    const outside = chart.labels.filter((l) => l.x < 0 || l.y < 0 || l.x + l.w > chart.canvas.w || l.y + l.h > chart.canvas.h);
+    check(`chart ${chart.id}: labels inside the chart`, outside.length === 0, outside.map((l) => l.text).join(", "));
+    const missed = chart.limits.filter((l) => !(l.inside && l.y >= chart.plot.y - 0.5 && l.y <= chart.plot.y + chart.plot.h + 0.5));
+    check(`chart ${chart.id}: limit lines inside the plot`, missed.length === 0, missed.map((l) => `${l.label} = ${l.value}`).join(", ") || `${chart.limits.length} lines`);
+  }
+  const wheels = layouts.find((c) => c.id === "wheels");
+  check("the wheel-limit lines are drawn", wheels && wheels.limits.filter((l) => l.inside).length === 2, wheels ? JSON.stringify(wheels.limits) : "no wheels chart");
+  const distance = layouts.find((c) => c.id === "distance");
+  const band = distance && distance.bands[0];
+  check("the distance chart's d_max and detection-range labels are both legible", distance && distance.labels.some((l) => /d_max/.test(l.text)) && distance.labels.some((l) => /detection range/.test(l.text)), distance ? distance.labels.map((l) => l.text).join(" | ") : "");
+  check("the FOV distance band has height and a visible shade", band && band.height > 5 && band.alpha >= 0.1, band ? `${band.height.toFixed(0)} px, alpha ${band.alpha}` : "no band");
+  if (band) {
+    // Its pixels differ from the same column just above the band (both in one task window, away
+    // from the curve and the labels).
+    const shade = await page.evaluate(({ band, plot }) => {
+      const canvas = document.querySelector("#chart-distance canvas");
+      const ctx = canvas.getContext("2d");
+      const ratio = canvas.width / canvas.getBoundingClientRect().width;
+      const x = Math.round((plot.x + plot.w * 0.5) * ratio);
+      const pixel = (y) => [...ctx.getImageData(x, Math.round(y * ratio), 1, 1).data];
+      return { inside: pixel(band.top + band.height / 4), above: pixel(band.top - 6) };
+    }, { band, plot: distance.plot });
+    const differs = shade.inside.some((v, i) => Math.abs(v - shade.above[i]) > 8);
+    check("the FOV distance band is visible on the chart", differs, `inside ${shade.inside}, above ${shade.above}`);
+  }
+
+  // Legibility of the scene: at several moments (the start, with the robot on its place and the
+  // user beside it, and later ones) no two labels overprint and every place is named.
+  const placeNames = await page.evaluate(() => window.cbfstlReport.run.scene.world.places.map((p) => p.name));
+  for (const fraction of [0, 0.1, 0.45, 0.6]) {
+    const at = await scrub(fraction);
+    const labels = await page.evaluate(() => window.cbfstlReport.view.labelBoxes);
+    const clash = firstIntersection(labels);
+    const missing = ["robot", "user", ...placeNames].filter((name) => !labels.some((l) => l.text === name));
+    check(`scene at t = ${at.time.toFixed(1)} s: labels do not overprint`, clash === null && missing.length === 0, clash ? `"${clash[0].text}" and "${clash[1].text}"` : missing.length ? `missing ${missing.join(", ")}` : `${labels.length} labels`);
+  }
 
   // A moment while guiding for the picture: 45 % of the run.
   await scrub(0.45);

@@ -274,6 +274,8 @@ function limitsPlugin(lines) {
   };
 }
 
+const CLICK_SLOP_PX = 4; // a press that moves less than this is a click, more a drag-to-zoom
+
 /** The animation's time as a line over the plot; a click on the plot moves the animation. */
 function playheadPlugin(playback) {
   return {
@@ -290,18 +292,22 @@ function playheadPlugin(playback) {
           };
           u.cbfstlPlacePlayhead = place;
           playback.onChange(place);
-          let downX = null;
-          u.over.addEventListener("mousedown", (e) => {
-            downX = e.clientX;
-          }, true);
-          u.over.addEventListener("click", (e) => {
-            // A click, not the end of a drag-to-zoom.
-            if (downX !== null && Math.abs(e.clientX - downX) < 3) {
-              const box = u.over.getBoundingClientRect();
-              playback.setTime(u.posToVal(e.clientX - box.left, "x"));
-            }
-            downX = null;
-
+          // A click is a press and a release less than CLICK_SLOP_PX apart, anywhere: not the
+          // browser's click event, which needs both on the same element and so was lost when
+          // the page moved between them (a legend re-wrapping as the synced cursors filled it
+          // in). The time is read where the press was, against the plot's box at that moment.
+          let press = null;
+          u.over.addEventListener("pointerdown", (e) => {
+            if (e.button !== 0) return;
+            const box = u.over.getBoundingClientRect();
+            press = { x: e.clientX, y: e.clientY, time: u.posToVal(e.clientX - box.left, "x") };
+          });
+          window.addEventListener("pointerup", (e) => {
+            if (press && Math.hypot(e.clientX - press.x, e.clientY - press.y) < CLICK_SLOP_PX) playback.setTime(press.time);
+            press = null;
+          });
+          window.addEventListener("pointercancel", () => {
+            press = null;
           });
         },
       ],

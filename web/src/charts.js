@@ -178,7 +178,8 @@ class Charts {
       height: CHART_HEIGHT,
       scales,
       axes,
-      cursor: { sync: { key: "cbfstl", setSeries: false }, drag: { x: true, y: false } },
+      // A press that moves less than CLICK_SLOP_PX is a click (playheadPlugin), more zooms.
+      cursor: { sync: { key: "cbfstl", setSeries: false }, drag: { x: true, y: false, dist: CLICK_SLOP_PX } },
       legend: { live: true },
       series: [
         { label: "t [s]", value: (u, v) => (v === null ? "–" : v.toFixed(2)) },

@@ -3,8 +3,8 @@
 // what a reader relies on: the scene is drawn, play advances the time, scrubbing moves the
 // robot, every chart has data, hovering shows values, a click on a chart moves the animation,
 // labels are legible (none overprints another, limit lines and bands are inside the plots), and
-// nothing logs an error. Saves
-// screenshots (first screen and whole page) as artifacts and prints the load time.
+// nothing logs an error. Saves screenshots (first screen and whole page) as artifacts and
+// prints the load time.
 //
 //   node web/tests/report_browser.test.mjs REPORT.html SCREENSHOT.png [--loads N] [--max-load-ms MS]
 //
@@ -160,15 +160,34 @@ try {
   const hovered = await over.boundingBox();
   check("hovering a chart moves no chart", hovered.x === plot.x && hovered.y === plot.y, `top ${plot.y} -> ${hovered.y}`);
 
-  // A click on a chart moves the animation there. The clock moves once the click is handled.
-  const beforeClick = (await state()).time;
-  await over.click({ position: { x: plot.width * 0.25, y: plot.height / 2 } });
-  await page
-    .waitForFunction((t0) => window.cbfstlReport.state().time !== t0, beforeClick, { timeout: 5000 })
-    .catch(() => {});
-  const clicked = await state();
-  const wanted = before.time + 0.25 * ((await page.evaluate(() => window.cbfstlReport.playback.endTime)) - before.time);
-  check("a click on a chart moves the animation there", Math.abs(clicked.time - wanted) < 0.02 * wanted + 0.5, `t = ${clicked.time.toFixed(1)} s, expected about ${wanted.toFixed(1)} s`);
+  // A click on a chart moves the animation there, the first time: one click, no retry. The
+  // clock moves once the click is handled.
+  const endTime = await page.evaluate(() => window.cbfstlReport.playback.endTime);
+  const clickAt = async (fraction) => {
+    const t0 = (await state()).time;
+    await over.click({ position: { x: plot.width * fraction, y: plot.height / 2 } });
+    await page.waitForFunction((t) => window.cbfstlReport.state().time !== t, t0, { timeout: 5000 }).catch(() => {});
+    return (await state()).time;
+  };
+  for (const fraction of [0.25, 0.7]) {
+    const clicked = await clickAt(fraction);
+    const wanted = before.time + fraction * (endTime - before.time);
+    check(`a click on a chart at ${fraction} of its width moves the animation there`, Math.abs(clicked - wanted) < 0.02 * wanted + 0.5, `t = ${clicked.toFixed(1)} s, expected about ${wanted.toFixed(1)} s`);
+  }
+  // The page moving between press and release (a legend re-wrapping, say) loses no click, even
+  // when the chart is then no longer under the pointer.
+  await page.mouse.move(plot.x + plot.width * 0.4, plot.y + plot.height / 2);
+  await page.mouse.down();
+  await page.evaluate((shift) => {
+    document.getElementById("charts").style.marginTop = `${shift}px`;
+  }, Math.ceil(plot.height + 40));
+  await page.mouse.up();
+  await page.evaluate(() => {
+    document.getElementById("charts").style.marginTop = "";
+  });
+  const shifted = (await state()).time;
+  const wantedShifted = before.time + 0.4 * (endTime - before.time);
+  check("a click survives the page moving under it", Math.abs(shifted - wantedShifted) < 0.02 * wantedShifted + 0.5, `t = ${shifted.toFixed(1)} s, expected about ${wantedShifted.toFixed(1)} s`);
   await page.evaluate(() => window.scrollTo(0, 0));
 
   // Legibility of the charts: no two labels (task names, limit labels) overprint, each inside

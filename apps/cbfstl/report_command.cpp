@@ -22,6 +22,7 @@ int report(const ReportArguments& args) {
   const std::filesystem::path out = args.out.empty()
                                         ? std::filesystem::path(args.run_dir) / "report.html"
                                         : std::filesystem::path(args.out);
+  check_video_target(args.video);  // before the report, which can take seconds on large runs
   report::write_report(args.run_dir, out);
   fmt::print("wrote {} ({:.1f} MB)\n", out.string(),
              static_cast<double>(std::filesystem::file_size(out)) / 1e6);

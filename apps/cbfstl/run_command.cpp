@@ -45,6 +45,9 @@ int run(const RunArguments& args) {
   const io::Scenario scenario =
       args.scenario.empty() ? io::load_scenario_text(reference_scenario_yaml(), "reference.yaml")
                             : io::load_scenario(args.scenario);
+  // A video that could not be written is said now, not after a long simulation; --out is
+  // created by the run, so a video inside it need not have its directory yet.
+  check_video_target(args.video, args.out);
   // Everything goes into a staging directory beside --out, moved into place once complete: the
   // directory is always one run's files, or left as it was.
   io::StagedRunDirectory out(args.out);

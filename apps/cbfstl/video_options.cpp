@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <cstddef>
+#include <cstdio>
 #include <utility>
 
 #include "cbfstl/error.hpp"
@@ -23,6 +25,19 @@ CLI::Validator plugin_check(std::string name, Check check) {
         }
       },
       "", std::move(name));
+}
+
+// Progress of a render on stderr, a line at every tenth of the frames: a long render (a minute
+// of 1080p is ~1500 frames, tens of seconds) shows that it is moving and how far it is, in a
+// terminal and in a log alike.
+VideoProgressFn progress_printer(const char* command) {
+  return [command, shown = std::size_t{0}](std::size_t done, std::size_t total) mutable {
+    const std::size_t tenth = total == 0 ? 10 : done * 10 / total;
+    if (tenth <= shown) return;  // the last frame is always the tenth tenth
+    shown = tenth;
+    fmt::print(stderr, "cbfstl {}: video: {}/{} frames ({} %)\n", command, done, total, tenth * 10);
+    std::fflush(stderr);
+  };
 }
 
 void finish(const VideoOutcome& outcome) {
@@ -47,15 +62,21 @@ void add_video_options(CLI::App* cmd, VideoArguments& args) {
       ->capture_default_str();
 }
 
+void check_video_target(const VideoArguments& args, const std::filesystem::path& created_dir) {
+  if (args.file.empty()) return;
+  const VideoOutcome outcome = video_plugin().check_target(args.file, created_dir);
+  if (!outcome.error.empty()) throw Error("--video: " + outcome.error);
+}
+
 void write_video_if_requested(const std::filesystem::path& run_dir, const VideoArguments& args) {
   if (args.file.empty()) return;
-  finish(video_plugin().render_dir(run_dir, args));
+  finish(video_plugin().render_dir(run_dir, args, progress_printer("report")));
 }
 
 void write_video_if_requested(io::RunData&& run, const std::filesystem::path& run_dir,
                               const VideoArguments& args) {
   if (args.file.empty()) return;
-  finish(video_plugin().render_run(std::move(run), run_dir, args));
+  finish(video_plugin().render_run(std::move(run), run_dir, args, progress_printer("run")));
 }
 
 }  // namespace cbfstl::app

@@ -48,26 +48,32 @@ VideoOutcome check_container(const std::string& file) {
   return guarded([&](VideoOutcome&) { (void)video::container_for(file); });
 }
 
-VideoOutcome render_dir(const std::filesystem::path& run_dir, const VideoArguments& args) {
+VideoOutcome check_target(const std::string& file, const std::filesystem::path& created_dir) {
+  return guarded([&](VideoOutcome&) { video::check_target(file, {}, created_dir); });
+}
+
+VideoOutcome render_dir(const std::filesystem::path& run_dir, const VideoArguments& args,
+                        const VideoProgressFn& progress) {
   return guarded([&](VideoOutcome& outcome) {
     outcome.written =
-        written_line(args, video::render_run_video(run_dir, args.file, options_of(args)));
+        written_line(args, video::render_run_video(run_dir, args.file, options_of(args), progress));
   });
 }
 
 VideoOutcome render_run(io::RunData&& run, const std::filesystem::path& run_dir,
-                        const VideoArguments& args) {
+                        const VideoArguments& args, const VideoProgressFn& progress) {
   return guarded([&](VideoOutcome& outcome) {
     const video::VideoOptions options = options_of(args);
     options.validate();  // before binding the run, as render_run_video does
     const video::RunFiles files(std::move(run), run_dir);
-    outcome.written = written_line(args, video::render_video(files, args.file, options));
+    outcome.written = written_line(args, video::render_video(files, args.file, options, progress));
   });
 }
 
 constexpr VideoPlugin kPlugin{.version = kVideoPluginVersion,
                               .check_size = check_size,
                               .check_container = check_container,
+                              .check_target = check_target,
                               .render_dir = render_dir,
                               .render_run = render_run};
 

@@ -5,7 +5,9 @@
 // start-up time. Tool and plugin are built together from this tree, so the table below can
 // pass C++ types; no exception crosses it.
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "cbfstl/io/run_data.hpp"
@@ -25,19 +27,26 @@ struct VideoOutcome {
   std::string written;
 };
 
+/// Called after each frame with the frames done and the total.
+using VideoProgressFn = std::function<void(std::size_t done, std::size_t total)>;
+
 /// The plugin's functions. Bump kVideoPluginVersion whenever this table changes.
 struct VideoPlugin {
   int version;
   VideoOutcome (*check_size)(const std::string& text);
   VideoOutcome (*check_container)(const std::string& file);
+  /// Everything the encoder would refuse (extension, directory, ffmpeg), before a run starts;
+  /// `created_dir` is a directory the command creates before the video is written.
+  VideoOutcome (*check_target)(const std::string& file, const std::filesystem::path& created_dir);
   /// Renders the run in run_dir into args.file.
-  VideoOutcome (*render_dir)(const std::filesystem::path& run_dir, const VideoArguments& args);
+  VideoOutcome (*render_dir)(const std::filesystem::path& run_dir, const VideoArguments& args,
+                             const VideoProgressFn& progress);
   /// Renders the run just written to run_dir from memory.
   VideoOutcome (*render_run)(io::RunData&& run, const std::filesystem::path& run_dir,
-                             const VideoArguments& args);
+                             const VideoArguments& args, const VideoProgressFn& progress);
 };
 
-inline constexpr int kVideoPluginVersion = 1;
+inline constexpr int kVideoPluginVersion = 2;
 
 /// The name of the symbol the plugin exports: `const VideoPlugin* cbfstl_video_plugin()`.
 inline constexpr const char* kVideoPluginSymbol = "cbfstl_video_plugin";

@@ -10,8 +10,10 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cbfstl/error.hpp"
@@ -98,6 +100,60 @@ std::string container_for(const fs::path& target) {
               "' is not supported: use .mp4, .mkv or .mov");
 }
 
+namespace {
+
+// Whether `program` names an executable file: at its path if it has a '/', else in a PATH entry.
+bool program_found(const std::string& program) {
+  if (program.find('/') != std::string::npos) return ::access(program.c_str(), X_OK) == 0;
+  const char* path = std::getenv("PATH");
+  std::string_view rest = path != nullptr ? path : "";
+  while (true) {
+    const std::size_t colon = rest.find(':');
+    const std::string_view entry = rest.substr(0, colon);
+    const fs::path candidate = fs::path(entry.empty() ? "." : std::string(entry)) / program;
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return true;
+    if (colon == std::string_view::npos) return false;
+    rest.remove_prefix(colon + 1);
+  }
+}
+
+std::string not_found_text(const std::string& program) {
+  return program.find('/') == std::string::npos
+             ? "video: " + program +
+                   " not found on PATH: install it (Debian: apt-get install ffmpeg)"
+             : "video: " + program + " not found";
+}
+
+}  // namespace
+
+void check_target(const fs::path& target, const EncoderSettings& settings,
+                  const fs::path& created_dir) {
+  settings.validate();
+  (void)container_for(target);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  std::error_code created_ec;
+  const bool created =
+      !created_dir.empty() &&
+      fs::weakly_canonical(dir, ec) == fs::weakly_canonical(created_dir, created_ec) && !ec &&
+      !created_ec;
+  if (!created) {
+    if (!fs::is_directory(dir, ec)) {
+      throw Error(target.string() + ": cannot write the video: directory '" + dir.string() +
+                  "' does not exist");
+    }
+    if (::access(dir.c_str(), W_OK) != 0) {
+      throw Error(target.string() + ": cannot write the video: directory '" + dir.string() +
+                  "' is not writable");
+    }
+  }
+  if (!program_found(settings.program)) {
+    throw Error(target.string() + ": cannot write the video: " +
+                not_found_text(settings.program).substr(std::string_view("video: ").size()));
+  }
+}
+
 FfmpegEncoder::FfmpegEncoder(const fs::path& target, FrameSize size, double fps,
                              const EncoderSettings& settings)
     : target_(target), temp_(io::temporary_path(target)) {
@@ -177,12 +233,7 @@ FfmpegEncoder::FfmpegEncoder(const fs::path& target, FrameSize size, double fps,
     input_ = -1;
     std::fclose(errors_);
     errors_ = nullptr;
-    if (spawned == ENOENT) {
-      throw Error(search_path ? "video: " + settings.program +
-                                    " not found on PATH: install it (Debian: apt-get install "
-                                    "ffmpeg)"
-                              : "video: " + settings.program + " not found");
-    }
+    if (spawned == ENOENT) throw Error(not_found_text(settings.program));
     throw Error("video: cannot start " + settings.program + ": " + std::strerror(spawned));
   }
 }

@@ -22,7 +22,7 @@ void VideoOptions::validate() const {
 }
 
 VideoResult render_video(const RunFiles& run, const std::filesystem::path& target,
-                         const VideoOptions& options) {
+                         const VideoOptions& options, const VideoProgress& progress) {
   options.validate();
   const FrameTimeline timeline(run.start_time(), run.end_time(), options.fps);
   FrameRenderer renderer(run, options.render);
@@ -30,6 +30,7 @@ VideoResult render_video(const RunFiles& run, const std::filesystem::path& targe
   for (std::size_t k = 0; k < timeline.frame_count(); ++k) {
     renderer.render(timeline.frame_time(k));
     encoder.write_frame(renderer.bgra());
+    if (progress) progress(k + 1, timeline.frame_count());
   }
   encoder.finish();
   return {timeline.frame_count(), options.render.size, options.fps,
@@ -37,10 +38,11 @@ VideoResult render_video(const RunFiles& run, const std::filesystem::path& targe
 }
 
 VideoResult render_run_video(const std::filesystem::path& run_dir,
-                             const std::filesystem::path& target, const VideoOptions& options) {
+                             const std::filesystem::path& target, const VideoOptions& options,
+                             const VideoProgress& progress) {
   options.validate();  // before reading the files: a bad option is the quicker error to fix
   const RunFiles run = load_run_files(run_dir);
-  return render_video(run, target, options);
+  return render_video(run, target, options, progress);
 }
 
 }  // namespace cbfstl::video

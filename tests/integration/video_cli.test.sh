@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `cbfstl run --video` and `cbfstl report --video`: a short reference run rendered to H.264
-# that ffprobe decodes with the asked frame size and one frame per 1/fps s of the run; bad
-# options exit 2 without writing the video. Arguments: BUILD_DIR SOURCE_DIR.
+# that ffprobe decodes with the asked frame size and one frame per 1/fps s of the run, with its
+# progress on stderr; bad options, a missing ffmpeg or a missing directory exit 2 without
+# writing the video, the last two before simulating. Arguments: BUILD_DIR SOURCE_DIR.
 set -euo pipefail
 cbfstl="$1/apps/cbfstl/cbfstl"
 work=$(mktemp -d)
@@ -24,6 +25,11 @@ code=0
   --video-size 640x360 >"$work/run.txt" 2>"$work/run.err" || code=$?
 [ "$code" -le 1 ] || fail "run --video exited $code: $(cat "$work/run.err")"
 grep -q "wrote $work/run.mp4 (" "$work/run.txt" || fail "no 'wrote' line for the video"
+# Progress on stderr, a line per tenth of the frames, the last at 100 %.
+[ "$(grep -c '^cbfstl run: video: [0-9]*/[0-9]* frames ([0-9]* %)$' "$work/run.err")" -eq 10 ] ||
+  fail "progress: $(cat "$work/run.err")"
+grep -q '^cbfstl run: video: \([0-9]*\)/\1 frames (100 %)$' "$work/run.err" ||
+  fail "no 100 % line: $(cat "$work/run.err")"
 read -r width height frames duration <<<"$(probe "$work/run.mp4")"
 [ "$width" = 640 ] && [ "$height" = 360 ] || fail "frame size ${width}x$height, expected 640x360"
 python3 - "$frames" "$duration" 8 25 <<'PY' || fail "frames $frames / duration $duration"
@@ -56,6 +62,31 @@ code=$?
 set -e
 [ "$code" -eq 2 ] || fail "avi exited $code, expected 2"
 grep -q "'.avi' is not supported" "$work/err.txt" || fail "avi: $(cat "$work/err.txt")"
+
+# What would fail the encoding is said before simulating (exit 2, nothing written, --out not
+# created): a missing ffmpeg, a directory that does not exist. A video inside the --out
+# directory the run creates is fine.
+expect_early_error() {  # MESSAGE ARGS...
+  local message=$1
+  shift
+  set +e
+  "$@" >/dev/null 2>"$work/err.txt"
+  code=$?
+  set -e
+  [ "$code" -eq 2 ] || fail "$* exited $code, expected 2: $(cat "$work/err.txt")"
+  grep -qF -- "$message" "$work/err.txt" || fail "$*: $(cat "$work/err.txt")"
+  [ ! -e "$work/early" ] || fail "$*: the run went ahead (--out was created)"
+}
+expect_early_error "--video: $work/v.mp4: cannot write the video: ffmpeg not found on PATH" \
+  env PATH=/nonexistent "$cbfstl" run --out "$work/early" --video "$work/v.mp4"
+expect_early_error "--video: $work/no/v.mp4: cannot write the video: directory '$work/no' does not exist" \
+  "$cbfstl" run --out "$work/early" --video "$work/no/v.mp4"
+expect_early_error "--video: $work/no/v.mp4: cannot write the video: directory '$work/no' does not exist" \
+  "$cbfstl" report "$work/run" --out "$work/early" --video "$work/no/v.mp4"
+code=0
+"$cbfstl" run --out "$work/inside" --duration 1 --no-report --video "$work/inside/run.mp4" \
+  >/dev/null 2>"$work/err.txt" || code=$?
+[ "$code" -le 1 ] && [ -s "$work/inside/run.mp4" ] || fail "video inside --out: $(cat "$work/err.txt")"
 
 # The video lives in a plugin loaded only for --video: the tool itself does not link Cairo,
 # and without the plugin beside it (or installed) --video fails clearly, exit 2.

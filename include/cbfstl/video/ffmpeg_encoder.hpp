@@ -34,6 +34,15 @@ struct EncoderSettings {
 /// Throws cbfstl::Error naming the file for any other extension.
 [[nodiscard]] std::string container_for(const std::filesystem::path& target);
 
+/// What FfmpegEncoder's constructor would refuse, checked without starting anything, so that a
+/// command can say it before a long simulation: the extension (container_for), the target's
+/// directory (exists and is writable; `created_dir`, if given, is one the caller creates before
+/// encoding, such as the run's --out directory, and is then not required to exist yet) and the
+/// program (an executable on PATH, or at its path if it contains a '/'). Throws cbfstl::Error
+/// naming the file, directory or program.
+void check_target(const std::filesystem::path& target, const EncoderSettings& settings = {},
+                  const std::filesystem::path& created_dir = {});
+
 class FfmpegEncoder {
  public:
   /// Starts ffmpeg for `size` frames at `fps` [1/s]. Throws cbfstl::Error when the target's

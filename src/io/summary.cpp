@@ -64,8 +64,12 @@ std::string short_number(double x) {
   return std::string(buffer, end);
 }
 
+// The words of `cbfstl monitor` for the same value (stl::satisfied is the rule).
 std::string verdict(double robustness, bool satisfied) {
-  return short_number(robustness) + (satisfied ? " (satisfied)" : " (violated)");
+  if (!satisfied) return short_number(robustness) + " (violated)";
+  return short_number(robustness) + (stl::on_boundary(robustness)
+                                         ? " (satisfied: on the boundary, |robustness| <= 1e-9)"
+                                         : " (satisfied)");
 }
 
 Json navigation_json(const RunSummary& s) {
@@ -201,13 +205,13 @@ RunSummary summarize_run(const SummaryInput& input, std::span<const sim::TraceRe
     const stl::Specification& spec = *input.specification;
     s.specification = spec.source;
     s.robustness = robustness_at(spec.formula, columns, sample);
-    s.satisfied = s.robustness > 0.0;
+    s.satisfied = stl::satisfied(s.robustness);
     for (const stl::Formula* conjunct : stl::top_level_conjuncts(spec.formula)) {
       ConjunctSummary c;
       c.text = std::string(spec.text_of(conjunct->where));
       if (c.text.empty()) c.text = stl::to_string(*conjunct);
       c.robustness = robustness_at(*conjunct, columns, sample);
-      c.satisfied = c.robustness > 0.0;
+      c.satisfied = stl::satisfied(c.robustness);
       s.conjuncts.push_back(std::move(c));
     }
   }
@@ -218,7 +222,7 @@ RunSummary summarize_run(const SummaryInput& input, std::span<const sim::TraceRe
     t.name = task.name;
     t.source = task.source;
     t.robustness = robustness_at(task.formula, columns, sample);
-    t.satisfied = t.robustness > 0.0;
+    t.satisfied = stl::satisfied(t.robustness);
     if (t.satisfied) t.completion_time_s = first_done_time(trace, index, task_names.size());
     s.tasks.push_back(std::move(t));
   }
@@ -234,11 +238,16 @@ bool view_lost(const RunSummary& s) noexcept {
   return s.view_required && s.metrics.in_view_ratio < 1.0;
 }
 
+bool speed_cap_held(const RunSummary& s) noexcept {
+  // The robustness of `always robot.speed <= cap` is cap - max speed: the monitor's verdict
+  // on it, so that `cbfstl monitor` and `cbfstl run` agree on the same trace.
+  return stl::satisfied(s.speed_cap_mps - s.metrics.max_planar_speed);
+}
+
 bool passed(const RunSummary& s) noexcept {
   const sim::Metrics& m = s.metrics;
-  return s.satisfied && m.collision_steps == 0 &&
-         m.max_planar_speed <= s.speed_cap_mps * (1.0 + kSpeedCapTolerance) &&
-         m.failed_steps == 0 && !view_lost(s);
+  return s.satisfied && m.collision_steps == 0 && speed_cap_held(s) && m.failed_steps == 0 &&
+         !view_lost(s);
 }
 
 std::string summary_json(const RunSummary& s) {
@@ -335,9 +344,7 @@ std::string summary_text(const RunSummary& s) {
   if (!s.satisfied) failures.emplace_back("specification not satisfied");
   if (m.collision_steps > 0)
     failures.push_back(std::to_string(m.collision_steps) + " collision steps");
-  if (!(m.max_planar_speed <= s.speed_cap_mps * (1.0 + kSpeedCapTolerance))) {
-    failures.emplace_back("speed over the cap");
-  }
+  if (!speed_cap_held(s)) failures.emplace_back("speed over the cap");
   if (m.failed_steps > 0) failures.push_back(std::to_string(m.failed_steps) + " failed steps");
   if (view_lost(s)) failures.emplace_back("user out of view while guiding");
 

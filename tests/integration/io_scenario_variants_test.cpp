@@ -60,7 +60,7 @@ void expect_clean_pass(const RunSummary& s) {
   EXPECT_GT(s.robustness, 0.0);
   EXPECT_EQ(s.metrics.collision_steps, 0);
   EXPECT_GT(s.metrics.min_clearance, 0.0);
-  EXPECT_LE(s.metrics.max_planar_speed, s.speed_cap_mps * (1.0 + kSpeedCapTolerance));
+  EXPECT_TRUE(speed_cap_held(s));
   EXPECT_EQ(s.metrics.failed_steps, 0);
   EXPECT_EQ(s.metrics.infeasible_steps, 0);
   EXPECT_TRUE(s.view_required);
@@ -118,7 +118,7 @@ TEST(ScenarioVariants, LindemannPolicyCannotSequenceTheReachTasks) {
   EXPECT_GT(s.metrics.relaxed_steps, 5 * reference.metrics.relaxed_steps);
   // Still safe, within the cap, and no step failed: the relaxation is the STL row's.
   EXPECT_EQ(s.metrics.collision_steps, 0);
-  EXPECT_LE(s.metrics.max_planar_speed, s.speed_cap_mps * (1.0 + kSpeedCapTolerance));
+  EXPECT_TRUE(speed_cap_held(s));
   EXPECT_EQ(s.metrics.failed_steps, 0);
   EXPECT_EQ(s.metrics.infeasible_steps, 0);
 }
@@ -144,9 +144,7 @@ TEST(ScenarioVariants, FoldedObstaclesRunAndTheirSummaryIsCoherent) {
   // The verdict agrees with its parts, and clearance and collisions with each other.
   EXPECT_EQ(s.metrics.collision_steps > 0, s.metrics.min_clearance < 0.0);
   EXPECT_EQ(passed(s),
-            s.satisfied && s.metrics.collision_steps == 0 &&
-                s.metrics.max_planar_speed <= s.speed_cap_mps * (1.0 + kSpeedCapTolerance) &&
-                !view_lost(s));
+            s.satisfied && s.metrics.collision_steps == 0 && speed_cap_held(s) && !view_lost(s));
   // Folding changes the run: the obstacles are no longer hard rows of their own.
   EXPECT_NE(s.metrics.min_obstacle_clearance, separate.metrics.min_obstacle_clearance);
   // What the paper's formulation gives in this scenario (docs/reference-scenario.md):

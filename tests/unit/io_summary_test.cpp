@@ -306,6 +306,31 @@ TEST_F(IoSummary, SuccessNeedsTheSpecificationAndNoContactTheRobotCaused) {
   EXPECT_FALSE(summarize_run(input_, trace_, kTasks, m).time_to_goal_s.has_value());
 }
 
+TEST_F(IoSummary, VerdictsFollowTheMonitorsToleranceRule) {
+  // The speed held on its 0.8 m/s cap reads one ulp over it: robustness -1.1e-16, satisfied by
+  // stl::satisfied (rho >= -1e-9) for the specification, its conjunct and the task alike, as
+  // `cbfstl monitor` says for the same trace; 2e-9 over it is a violation.
+  const stl::Specification capped = stl::parse_specification("always robot.speed <= 0.8");
+  input_.specification = &capped;
+  input_.tasks = {
+      {"slow", "always robot.speed <= 0.8", stl::parse_formula("always robot.speed <= 0.8")}};
+  trace_[3].planar_speed = std::nextafter(0.8, 1.0);
+  const RunSummary on_cap = summary();
+  EXPECT_LT(on_cap.robustness, 0.0);
+  EXPECT_GT(on_cap.robustness, -1e-15);
+  EXPECT_TRUE(on_cap.satisfied);
+  ASSERT_EQ(on_cap.tasks.size(), 1u);
+  EXPECT_TRUE(on_cap.tasks[0].satisfied);
+  EXPECT_NE(summary_text(on_cap).find("(satisfied: on the boundary, |robustness| <= 1e-9) at t"),
+            std::string::npos)
+      << summary_text(on_cap);
+
+  trace_[3].planar_speed = 0.8 + 2e-9;
+  const RunSummary over = summary();
+  EXPECT_FALSE(over.satisfied);
+  EXPECT_FALSE(over.tasks[0].satisfied);
+}
+
 TEST_F(IoSummary, WithoutDetectionTheSpecificationNeverStarted) {
   input_.spec_start.reset();
   const RunSummary s = summary();
@@ -373,6 +398,12 @@ TEST_F(IoSummary, PassedNeedsSatisfactionNoCollisionSpeedWithinTheCapAndNoFailed
   s = good;
   s.metrics.max_planar_speed = 0.8 * (1.0 + 0.5e-9);  // rounding on the cap
   EXPECT_TRUE(passed(s));
+  EXPECT_TRUE(speed_cap_held(s));
+  s.metrics.max_planar_speed = 0.8 + 0.9e-9;  // the monitor's rule: cap - speed >= -1e-9
+  EXPECT_TRUE(speed_cap_held(s));
+  s.metrics.max_planar_speed = 0.8 + 1.1e-9;
+  EXPECT_FALSE(speed_cap_held(s));
+  EXPECT_NE(summary_text(s).find("speed over the cap"), std::string::npos);
   s.metrics.max_planar_speed = 0.8 * (1.0 + 2e-9);
   EXPECT_FALSE(passed(s));
   s.metrics.max_planar_speed = std::nan("");

@@ -23,10 +23,6 @@
 
 namespace cbfstl::io {
 
-/// Relative tolerance of the speed check in passed(): max speed <= cap (1 + 1e-9), so that a
-/// speed the controller put exactly on the cap is not failed by rounding.
-inline constexpr double kSpeedCapTolerance = 1e-9;
-
 /// One task of the specification, to be monitored on its own.
 struct SummaryTask {
   std::string name;      ///< one of the mission's task names (TaskEntry::name_index)
@@ -66,14 +62,14 @@ struct SummaryInput {
 struct ConjunctSummary {
   std::string text;  ///< its source text
   double robustness = std::numeric_limits<double>::quiet_NaN();
-  bool satisfied = false;  ///< robustness > 0
+  bool satisfied = false;  ///< stl::satisfied(robustness)
 };
 
 struct TaskSummary {
   std::string name;
   std::string source;
   double robustness = std::numeric_limits<double>::quiet_NaN();  ///< of the task's formula
-  bool satisfied = false;                                        ///< robustness > 0
+  bool satisfied = false;                                        ///< stl::satisfied(robustness)
   /// The time of the first record whose entry for this task is done [s], when the task is
   /// satisfied; unset otherwise (not done, or done because it expired).
   std::optional<double> completion_time_s;
@@ -136,9 +132,13 @@ struct RunSummary {
 /// view_required and an in-view ratio below 1.
 [[nodiscard]] bool view_lost(const RunSummary& summary) noexcept;
 
-/// The run passed: the specification is satisfied, no step collided, the maximum speed is
-/// within the cap (kSpeedCapTolerance), no step failed (invalid input or solver failure) and
-/// the view was not lost (view_lost).
+/// The speed cap held: stl::satisfied(cap - max speed), the monitor's verdict on `always
+/// robot.speed <= cap` (a speed put exactly on the cap and read 1 + 2e-15 holds).
+[[nodiscard]] bool speed_cap_held(const RunSummary& summary) noexcept;
+
+/// The run passed: the specification is satisfied (stl::satisfied), no step collided, the
+/// speed cap held (speed_cap_held), no step failed (invalid input or solver failure) and the
+/// view was not lost (view_lost).
 [[nodiscard]] bool passed(const RunSummary& summary) noexcept;
 
 /// summary.json: keys in a fixed order, numbers finite or null (null: infinite or undefined),

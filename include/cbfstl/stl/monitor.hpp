@@ -30,8 +30,8 @@ inline constexpr double kTimeTolerance = 1e-9;
 
 /// Robustness within this of zero [the predicates' unit: m, m/s, ...] is rounding, not a
 /// margin: a speed the controller holds exactly on its cap of 1 m/s reads 1 + 2e-15 in a
-/// trace. The one verdict rule of `cbfstl monitor`, and the tolerance of `cbfstl run`'s
-/// speed-cap check (io::kSpeedCapTolerance, relative to the cap).
+/// trace. The one verdict rule: `cbfstl monitor`'s, and `cbfstl run`'s for the specification,
+/// each conjunct and task, and the speed cap (io::speed_cap_held).
 inline constexpr double kVerdictTolerance = 1e-9;
 
 /// The verdict of a robustness value: satisfied iff rho >= -kVerdictTolerance. So a margin

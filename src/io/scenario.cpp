@@ -152,7 +152,7 @@ YAML::Node read_document(YamlContext& context, std::string_view yaml, const std:
                          const std::filesystem::path& directory,
                          std::vector<std::filesystem::path>& chain) {
   const YAML::Node root = internal::parse_yaml(yaml, file_name);
-  context.add_document(file_name, directory, root);
+  context.add_document(file_name, directory, root, yaml);
   return resolve_extends(context, root, directory, chain);
 }
 

@@ -1,6 +1,7 @@
 // `specification:`: the STL text, inline or from a file, parsed against the world's names.
 
 #include <algorithm>
+#include <optional>
 
 #include "io/yaml_sections.hpp"
 
@@ -26,11 +27,18 @@ void read_specification(YamlContext& context, const YAML::Node& node, Scenario& 
   if (text.IsDefined() && file.IsDefined()) {
     context.fail_at(map.position(), "specification: give either text or file, not both");
   }
-  std::string source_name = "spec";
   const YAML::Node& at = text.IsDefined() ? text : file;
+  stl::SourceOrigin origin;
   if (text.IsDefined()) {
     spec.origin = SpecificationOrigin::kInline;
     spec.text = read_string(context, text, "specification.text");
+    // Every message about the text (the parser's, the barrier compiler's when the run or
+    // `validate` builds the barrier, binding to a trace) names the scenario's line and column:
+    // exactly where the text stands verbatim in the file, else the value's position followed
+    // by the line and column inside the text.
+    const std::optional<stl::SourceOrigin> verbatim = context.verbatim_origin(text, spec.text);
+    origin = verbatim ? *verbatim
+                      : stl::SourceOrigin{context.where(text) + ": specification.text: spec", 1, 1};
   } else if (file.IsDefined()) {
     spec.origin = SpecificationOrigin::kFile;
     spec.file =
@@ -41,15 +49,15 @@ void read_specification(YamlContext& context, const YAML::Node& node, Scenario& 
       context.fail_at(file,
                       std::string("specification.file = ") + describe(file) + ": " + e.what());
     }
-    source_name = spec.file.string();
+    origin.name = spec.file.string();
   } else {
     return;
   }
   try {
-    spec.parsed = stl::parse_specification(spec.text, scenario.vocabulary, source_name);
-  } catch (const Error& e) {
-    const std::string field = text.IsDefined() ? "specification.text: " : "specification.file: ";
-    context.fail_at(at, field + e.what());
+    spec.parsed = stl::parse_specification(spec.text, scenario.vocabulary, origin);
+  } catch (const stl::SpecError& e) {
+    if (text.IsDefined()) throw;  // already at the scenario's FILE:LINE:COL
+    context.fail_at(at, std::string("specification.file: ") + e.what());
   }
 }
 

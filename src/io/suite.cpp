@@ -110,7 +110,7 @@ class SuiteLoader {
 
   Suite load(std::string_view yaml) {
     const YAML::Node root = internal::parse_yaml(yaml, file_name_);
-    context_.add_document(file_name_, directory_, root);
+    context_.add_document(file_name_, directory_, root, yaml);
     MapReader top(context_, root, "");
     const YAML::Node name = top.get("name");
     const YAML::Node description = top.get("description");
@@ -247,7 +247,7 @@ class SuiteLoader {
     std::error_code ec;
     std::vector<std::filesystem::path> chain{std::filesystem::weakly_canonical(file, ec)};
     const YAML::Node document = internal::parse_yaml(text, file.string());
-    context_.add_document(file.string(), file.parent_path(), document);
+    context_.add_document(file.string(), file.parent_path(), document, text);
     const YAML::Node tree =
         internal::resolve_extends(context_, document, file.parent_path(), chain);
     if (!tree.IsMap()) context_.fail(node, path, "the scenario file is not a map of keys");

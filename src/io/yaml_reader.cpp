@@ -107,8 +107,9 @@ constexpr long kOwnerSearchBudget = 1'000'000;
 }  // namespace
 
 void YamlContext::add_document(std::string file_name, std::filesystem::path directory,
-                               const YAML::Node& root) {
-  documents_.push_back({std::move(file_name), std::move(directory), root});
+                               const YAML::Node& root, std::string_view text) {
+  documents_.push_back({std::move(file_name), std::move(directory), root,
+                        text.empty() ? nullptr : std::make_shared<const std::string>(text)});
 }
 
 const YamlContext::Document* YamlContext::owner(const YAML::Node& node) const {

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -18,6 +20,7 @@
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/settings_visitor.hpp"
+#include "cbfstl/stl/parser.hpp"
 
 namespace cbfstl::io::internal {
 
@@ -32,8 +35,10 @@ class YamlContext {
   explicit YamlContext(std::string file_name) : file_name_(std::move(file_name)) {}
 
   /// A parsed document: its name for messages and the directory its relative paths are
-  /// relative to.
-  void add_document(std::string file_name, std::filesystem::path directory, const YAML::Node& root);
+  /// relative to; `text`, the YAML it was parsed from, lets verbatim_origin() place a value
+  /// inside it (empty: it cannot).
+  void add_document(std::string file_name, std::filesystem::path directory, const YAML::Node& root,
+                    std::string_view text = {});
 
   /// `FILE:LINE:COL` (1-based) of the node, or `FILE` for a node without a position.
   [[nodiscard]] std::string where(const YAML::Node& node) const;
@@ -47,6 +52,13 @@ class YamlContext {
   /// Throws `FILE:LINE:COL: text` for a position in the document `file_name` (parse errors).
   [[noreturn]] static void fail_in(const std::string& file_name, const YAML::Mark& mark,
                                    const std::string& text);
+
+  /// Where the string `value` read from the scalar `node` stands verbatim in its document's
+  /// text: the file, and the line and column of its first line, when every line of `value` is
+  /// found there with the same column (a `|` block scalar, or a one-line scalar without
+  /// escapes). Empty otherwise (a folded or escaped scalar, a document without its text).
+  [[nodiscard]] std::optional<stl::SourceOrigin> verbatim_origin(const YAML::Node& node,
+                                                                 std::string_view value) const;
 
   /// Remembers where the value at `path` was written.
   void record(const std::string& path, const YAML::Node& node);
@@ -62,6 +74,8 @@ class YamlContext {
     std::string file_name;
     std::filesystem::path directory;
     YAML::Node root;
+    // Shared: contexts are copied (a suite checks each scenario on a copy of its own).
+    std::shared_ptr<const std::string> text;
   };
   // The document holding the node, or null.
   [[nodiscard]] const Document* owner(const YAML::Node& node) const;

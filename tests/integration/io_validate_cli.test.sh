@@ -78,8 +78,19 @@ expect_in "$err" "$work/bad.yaml:2:11: sim.period = -0.5: must be > 0" "stderr"
 printf 'world: {places: {Home: [0, 0]}}\nspecification: {text: "eventually dist(robot, Hom) < 1"}\n' \
   >"$work/spec.yaml"
 run 2 validate "$work/spec.yaml"
-expect_in "$err" "$work/spec.yaml:2:23: specification.text: spec:1:" "stderr"
+expect_in "$err" "$work/spec.yaml:2:47: 'Hom' is not a place" "stderr"
 expect_in "$err" "did you mean 'Home'?" "stderr"
+# A barrier compile error in an inline specification: the scenario's line and column.
+cat >"$work/compile.yaml" <<'YAML'
+world: {places: {Home: [3, 0]}}
+specification:
+  text: |
+    eventually[0,10] dist(robot, Home) < 1
+      and always[0,60] robot.speed <= 1.0
+YAML
+run 2 validate "$work/compile.yaml"
+expect_in "$err" "cbfstl validate: error: $work/compile.yaml:5:24: 'robot.speed': signal 'robot.speed' is not part of the state" "stderr"
+
 run 2 validate "$work/missing.yaml"
 expect_in "$err" "missing.yaml: no such scenario file" "stderr"
 run 2 validate

@@ -4,9 +4,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "cbfstl/io/scenario.hpp"
+#include "cbfstl/stl/barrier.hpp"
 
 namespace cbfstl::io {
 namespace {
@@ -91,6 +94,48 @@ TEST(IoScenarioErrors, ValidationFailuresPointAtTheOffendingValue) {
             "test.yaml:3:15: pedestrians.scripted[0].speed = -1: must be > 0");
 }
 
+// The specification's own errors, and the barrier compiler's when a run or `validate` builds
+// the barrier, name the scenario's FILE:LINE:COL (issue 15, item 12).
+TEST(IoScenarioErrors, SpecificationErrorsNameTheScenariosLineAndColumn) {
+  const std::string block =
+      "world: {places: {Home: [0, 0]}}\n"
+      "specification:\n"
+      "  text: |\n"
+      "    eventually[0,5] dist(robot, Home) < 1\n"
+      "      and always[0,60] robot.speed <= 1.0\n";
+  const Scenario s = load_scenario_text(block, "test.yaml");
+  try {
+    const stl::SpecificationBarrier barrier(s.specification.parsed, s.barrier);
+    FAIL() << "compiled";
+  } catch (const Error& e) {
+    // Line 5, after the block's 4 columns of indentation and "  and always[0,60] ".
+    EXPECT_THAT(e.what(), ::testing::StartsWith("test.yaml:5:24: 'robot.speed': signal "
+                                                "'robot.speed' is not part of the state"));
+  }
+  EXPECT_THAT(error_of("specification:\n  text: |\n    eventually[0,5] dist(robot, Hom) < 1\n"),
+              ::testing::StartsWith("test.yaml:3:33: 'Hom' is not a place or an entity"));
+  // A folded block joins its lines: no file column matches, so the value's position and the
+  // position inside the text.
+  EXPECT_THAT(
+      error_of("specification:\n  text: >\n    eventually[0,5]\n    dist(robot, Hom) < 1\n"),
+      ::testing::StartsWith("test.yaml:2:9: specification.text: spec:1:29: 'Hom' is not a "
+                            "place"));
+  // A text from an extended file names that file.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "cbfstl_io_scenario_errors_extends";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "base.yaml") << block;
+  std::ofstream(dir / "child.yaml") << "extends: base.yaml\nsim: {duration: 5}\n";
+  const Scenario child = load_scenario(dir / "child.yaml");
+  try {
+    const stl::SpecificationBarrier barrier(child.specification.parsed, child.barrier);
+    FAIL() << "compiled";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::StartsWith((dir / "base.yaml").string() + ":5:24: "));
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(IoScenarioErrors, WorldAndReferenceErrors) {
   EXPECT_THAT(error_of("world:\n  polygons:\n    - [[0, 0], [2, 0], [1, 0.2], [1, 2]]\n"),
               ::testing::StartsWith("test.yaml:3:7: world.polygons[0]: not convex"));
@@ -98,8 +143,9 @@ TEST(IoScenarioErrors, WorldAndReferenceErrors) {
             "test.yaml:2:18: robot.initial = Hom: unknown name 'Hom' (did you mean 'Home'?)");
   EXPECT_EQ(error_of("world: {walls: [[[0, 0], [0, 0]]]}"),
             "test.yaml:1:17: world.walls[0][1] = (0, 0): repeats the previous point");
+  // At the file's line and column of the bad name (the text starts after the quote, col 24).
   EXPECT_THAT(error_of("specification: {text: 'eventually dist(robot, Hom) < 1'}"),
-              ::testing::StartsWith("test.yaml:1:23: specification.text: spec:1:"));
+              ::testing::StartsWith("test.yaml:1:47: 'Hom' is not a place or an entity"));
   EXPECT_THAT(error_of("specification: {file: no/such.stl}"),
               ::testing::StartsWith(
                   "test.yaml:1:23: specification.file = no/such.stl: no/such.stl: no such "

@@ -32,5 +32,6 @@ target_include_directories(cbfstl_video_plugin PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 set_target_properties(cbfstl_video_plugin PROPERTIES OUTPUT_NAME cbfstl-video PREFIX ""
                       SUFFIX ".so" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(cbfstl_video_plugin PRIVATE cbfstl::video fmt::fmt cbfstl_warnings)
-add_dependencies(cbfstl_cli cbfstl_video_plugin)
+# Not a dependency of cbfstl_cli: the main job (`make run`, build preset `cli`) builds the tool
+# without it; the full build makes both, and a tool without its plugin says so for --video.
 install(TARGETS cbfstl_video_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/cbfstl)

@@ -13,6 +13,7 @@ add_executable(cbfstl_cli main.cpp huge_page_heap.cpp monitor_command.cpp valida
                           run_command.cpp report_command.cpp batch_command.cpp
                           batch_runner.cpp batch_output.cpp batch_merge.cpp video_options.cpp
                           video_plugin_loader.cpp lsan_suppressions.cpp stop_signals.cpp
+                          option_checks.cpp
                           ${CMAKE_CURRENT_BINARY_DIR}/reference_scenario.cpp)
 target_include_directories(cbfstl_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(cbfstl_cli PROPERTIES OUTPUT_NAME cbfstl)

@@ -13,6 +13,7 @@
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/atomic_file.hpp"
 #include "cbfstl/io/suite.hpp"
+#include "option_checks.hpp"
 
 namespace cbfstl::app {
 namespace {
@@ -114,7 +115,7 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("suite", args->suite, "Suite file (YAML); see docs/suite.md");
   cmd->add_option("--out", args->out, "Output directory (created; resumed if it holds this suite)");
   cmd->add_option("-j,--jobs", args->jobs, "Worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_count());
   cmd->add_flag("--keep-runs", args->keep_runs,
                 "Also keep each run's files and report in DIR/runs/ID/");
   cmd->add_option("--shard", args->shard,

@@ -19,6 +19,7 @@
 #include "cbfstl/io/run_directory.hpp"
 #include "cbfstl/io/scenario.hpp"
 #include "cbfstl/report/report.hpp"
+#include "option_checks.hpp"
 #include "reference_scenario.hpp"
 #include "stop_signals.hpp"
 #include "video_options.hpp"
@@ -150,9 +151,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "Output directory (created if missing)")
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of the run's random numbers (overrides sim.seed)");
+  cmd->add_option("--seed", args->seed, "Seed of the run's random numbers (overrides sim.seed)")
+      ->check(seed_value());
   cmd->add_option("--duration", args->duration, "Simulated time [s] (overrides sim.duration)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_seconds());
   cmd->add_option("--dump-qp", args->dump_qp,
                   "Also write every step's QP (H, f, rows, cones, answer) as JSON lines");
   cmd->add_flag("--profile", args->profile,

@@ -85,6 +85,16 @@ grep -q "bad.yaml:3:3: vary.controller.max_sped: controller.max_sped: unknown ke
   fail "bad suite message: $(cat "$work/bad.err")"
 [ -e "$work/bad" ] || [ -e "$work/bad-emit" ] && fail "a bad suite wrote something"
 
+# A bad worker count: exit 2 with the option and the value (not CLI11's 309-digit range).
+set +e
+"$cbfstl" batch "$suite" --out "$work/j0" -j 0 2>"$work/j0.err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || fail "-j 0: exit $rc, expected 2"
+grep -qF -- "--jobs: '0' is not a count: expected an integer >= 1" "$work/j0.err" ||
+  fail "-j 0 message: $(cat "$work/j0.err")"
+[ ! -e "$work/j0" ] || fail "-j 0 wrote something"
+
 # Shards merged: the bytes of the single run.
 for k in 1 2 3; do
   "$cbfstl" batch "$suite" --out "$work/shard$k" --shard "$k/3" -j 1 >/dev/null 2>&1 || fail "shard $k failed"

@@ -82,4 +82,25 @@ set -e
 [ $code -eq 2 ] || fail "bad scenario exit $code"
 grep -q "controller.max_speed = -1" "$work/bad.txt" || fail "error does not name the field: $(cat "$work/bad.txt")"
 [ ! -e "$work/bad/summary.json" ] || fail "outputs written for a failed load"
+# Bad option values: exit 2 before anything runs, the option and the value named, and no
+# 309-digit bound (CLI11's own check printed `not in range 0 to 1.797...e+308`).
+bad_option() { # EXPECTED_MESSAGE ARGS...
+  local expected=$1
+  shift
+  set +e
+  "$cbfstl" run "$@" --out "$work/opt" >/dev/null 2>"$work/opt.txt"
+  local code=$?
+  set -e
+  [ $code -eq 2 ] || fail "run $* exited $code"
+  grep -qF "cbfstl: error: $expected" "$work/opt.txt" || fail "run $*: $(cat "$work/opt.txt")"
+  grep -q "[0-9]\{20\}\|e+308" "$work/opt.txt" && fail "run $*: a huge number: $(cat "$work/opt.txt")"
+  [ ! -e "$work/opt" ] || fail "run $* wrote outputs"
+}
+bad_option "--duration: 'abc' is not a number; expected seconds > 0, e.g. 30" --duration abc
+bad_option "--duration: 'nan' is not a finite number; expected seconds > 0" --duration nan
+bad_option "--duration: 0 s: must be > 0" --duration 0
+bad_option "--duration: -2 s: must be > 0" --duration -2
+bad_option "--seed: 'x' is not a seed: expected an integer from 0 to 4294967295" --seed x
+bad_option "--seed: '-1' is not a seed" --seed -1
+
 echo "io_run_cli: ok"

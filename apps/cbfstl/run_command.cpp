@@ -63,6 +63,9 @@ int run(const RunArguments& args) {
     };
   }
 
+  for (const std::string& warning : scenario.warnings) {
+    fmt::print(stderr, "cbfstl run: warning: {}\n", warning);
+  }
   for (const std::string& warning :
        control::setting_warnings(scenario.controller, *scenario.robot.make_model())) {
     fmt::print(stderr, "cbfstl run: warning: {}\n", warning);

@@ -39,6 +39,7 @@ int run_validate(const std::string& file) {
       barrier ? stl::preflight(*barrier, scenario.robot.initial.head<2>()) : stl::PreflightReport{};
 
   fmt::print("{}: {}\n", file, report.ok() ? "ok" : "pre-flight check failed");
+  for (const std::string& warning : scenario.warnings) fmt::print("  warning: {}\n", warning);
   for (const std::string& warning :
        control::setting_warnings(scenario.controller, *scenario.robot.make_model())) {
     fmt::print("  warning: {}\n", warning);

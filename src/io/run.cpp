@@ -84,12 +84,9 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   runner_settings.record_step_time = runner_settings.record_step_time && options.step_time_column;
 
   const std::unique_ptr<model::RobotModel> robot = scenario.robot.make_model();
-  control::ControllerSettings controller_settings = scenario.controller;
-  // In simulation the hold period is known: give the hard rows the matching sampled-data
-  // margin unless the scenario chose one (see ControllerSettings::sampling_period).
-  if (controller_settings.sampling_period == 0.0) {
-    controller_settings.sampling_period = runner_settings.period;
-  }
+  // sampling_period as the scenario says (the loader makes it sim.period unless the file
+  // chose one): a 0 written in the file is the paper's continuous-time rows.
+  const control::ControllerSettings& controller_settings = scenario.controller;
   control::Controller controller(*robot, scenario.world.obstacles(), controller_settings);
   const bool folded = scenario.obstacle_mode == ObstacleMode::kFolded;
   controller.set_separate_safety_rows(!folded);

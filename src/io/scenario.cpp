@@ -2,7 +2,7 @@
 
 #include <fstream>
 #include <initializer_list>
-#include <sstream>
+#include <iterator>
 #include <vector>
 
 #include "io/yaml_sections.hpp"
@@ -100,6 +100,15 @@ constexpr int kMaxExtendsDepth = 16;
 
 bool is_key(const YAML::Node& key, std::string_view name) {
   return key.IsScalar() && key.Scalar() == name;
+}
+
+// Whether the map `node` writes `name` (without inserting it, as operator[] would).
+bool has_key(const YAML::Node& node, std::string_view name) {
+  if (!node.IsMap()) return false;
+  for (const auto& entry : node) {
+    if (is_key(entry.first, name)) return true;
+  }
+  return false;
 }
 
 // The deep merge of `over` onto `base`: maps merge key by key (recursively), anything else
@@ -216,11 +225,19 @@ Scenario read_scenario(YamlContext& context, const YAML::Node& document,
   read_robot(context, root.get("robot"), scenario);
   read_user(context, root.get("user"), scenario);
   read_pedestrians(context, root.get("pedestrians"), scenario);
-  read_controller(context, root.get("controller"), scenario);
+  const YAML::Node controller = root.get("controller");
+  read_controller(context, controller, scenario);
   read_specification(context, root.get("specification"), scenario);
   read_sim(context, root.get("sim"), scenario);
+  // The sampled-data margin is the simulated hold period's unless the file chose one: 0 too,
+  // the paper's continuous-time rows, is then what runs.
+  if (!has_key(controller, "sampling_period")) {
+    scenario.controller.sampling_period = scenario.runner.period;
+  }
   read_metrics(context, root.get("metrics"), scenario);
   root.finish();
+  add_scenario_warnings(context, scenario);
+  scenario.warnings = context.warnings();
   return scenario;
 }
 
@@ -253,10 +270,12 @@ std::string read_regular_file(const std::filesystem::path& path, const std::stri
     throw Error(path.string() + ": not a regular file (" + what + ")");
   }
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in || !text) throw Error(path.string() + ": cannot read " + what);
-  return text.str();
+  if (!in) throw Error(path.string() + ": cannot read " + what);
+  // Not `text << in.rdbuf()`: that sets failbit when it copies no character, so a 0-byte
+  // file (the empty scenario) would read as an error.
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw Error(path.string() + ": cannot read " + what);
+  return text;
 }
 
 }  // namespace internal

@@ -154,6 +154,7 @@ void read_pedestrians(YamlContext& context, const YAML::Node& node, Scenario& sc
                                     path + ".file = " + describe(item["file"]) + ": " + e.what());
                   }
                   source.num_pedestrians = static_cast<int>(loaded.size());
+                  warn_if_window_empty(context, path, source);
                   for (sim::TrackPedestrian& track : loaded) tracks.push_back(std::move(track));
                   scenario.track_sources.push_back(std::move(source));
                 });

@@ -95,6 +95,7 @@ void read_world(YamlContext& context, const YAML::Node& node, Scenario& scenario
                  [&](const YAML::Node& key, const YAML::Node& value, const std::string& path) {
                    const std::vector<Eigen::Vector2d> vertices =
                        read_vertices(context, value, path);
+                   warn_if_not_simple(context, value, path, vertices);
                    const std::string& name = key.Scalar();
                    guarded(key, path, [&] {
                      world.add_region(name, sim::Region{vertices});

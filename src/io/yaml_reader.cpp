@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <set>
@@ -152,6 +153,18 @@ void YamlContext::record(const std::string& path, const YAML::Node& node) {
   values_.emplace_back(path, node);
 }
 
+YAML::Node YamlContext::recorded(const std::string& path) const {
+  for (auto it = values_.rbegin(); it != values_.rend(); ++it) {
+    if (it->first == path) return it->second;
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+void YamlContext::warn(const YAML::Node& node, const std::string& path, const std::string& value,
+                       const std::string& message) {
+  warnings_.push_back(where(node) + ": " + path + " = " + value + ": " + message);
+}
+
 void YamlContext::rethrow(const Error& error, const std::string& section,
                           const YAML::Node& fallback) const {
   std::string message = error.what();
@@ -204,7 +217,7 @@ double read_number(const YamlContext& context, const YAML::Node& node, const std
   return value;
 }
 
-double read_angle(const YamlContext& context, const YAML::Node& node, const std::string& path) {
+double read_angle(YamlContext& context, const YAML::Node& node, const std::string& path) {
   double value = 0.0;
   if (!node.IsScalar() || !parse_angle(node.Scalar(), value)) {
     context.fail(node, path,
@@ -212,6 +225,17 @@ double read_angle(const YamlContext& context, const YAML::Node& node, const std:
                  "'90 deg' or '1.5 rad'");
   }
   if (!std::isfinite(value)) context.fail(node, path, "must be a finite angle");
+  // Radians, as everywhere; but no angle needs more than a turn, and a bare 90 or 180 is a
+  // degree value written without its unit. Say so rather than guess.
+  double number = 0.0;
+  if (std::abs(value) > 2.0 * std::numbers::pi && parse_double(trim(node.Scalar()), number)) {
+    char degrees[32];
+    std::snprintf(degrees, sizeof degrees, "%.4g", value * 180.0 / std::numbers::pi);
+    context.warn(node, path, describe(node),
+                 "read as radians (a number is radians; this is " + std::string(degrees) +
+                     " deg, more than a turn); write '" + std::string(trim(node.Scalar())) +
+                     " deg' if degrees are meant");
+  }
   return value;
 }
 

@@ -62,6 +62,16 @@ class YamlContext {
 
   /// Remembers where the value at `path` was written.
   void record(const std::string& path, const YAML::Node& node);
+  /// The node last recorded at `path` (undefined when the file does not write it).
+  [[nodiscard]] YAML::Node recorded(const std::string& path) const;
+
+  /// Keeps the warning `FILE:LINE:COL: PATH = VALUE: message` at `node` (loading goes on):
+  /// a value that is valid but is probably not what the file means. `value` as it is shown
+  /// (the value read, or a default the file does not write).
+  void warn(const YAML::Node& node, const std::string& path, const std::string& value,
+            const std::string& message);
+  /// The warnings so far, in the order found.
+  [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
   /// Re-throws a setup error from the library (e.g. a settings struct's validate()) at the
   /// position of the value it names: the message's leading field path is matched against the
   /// recorded paths under `section` (most trailing components in common wins) and replaced by
@@ -83,6 +93,7 @@ class YamlContext {
   std::string file_name_;
   std::vector<Document> documents_;
   std::vector<std::pair<std::string, YAML::Node>> values_;
+  std::vector<std::string> warnings_;
 };
 
 /// Whole-string number parse without locale or trailing text (a leading '+' is allowed).
@@ -101,7 +112,10 @@ class YamlContext {
 
 [[nodiscard]] double read_number(const YamlContext& context, const YAML::Node& node,
                                  const std::string& path);
-[[nodiscard]] double read_angle(const YamlContext& context, const YAML::Node& node,
+/// An angle (docs/scenario.md, Conventions): a number is radians, else `90 deg`, `1.5 rad`.
+/// A number beyond 2 pi in magnitude is still radians, with a warning that names the value in
+/// degrees (`rotation: 90` is almost certainly meant as degrees).
+[[nodiscard]] double read_angle(YamlContext& context, const YAML::Node& node,
                                 const std::string& path);
 [[nodiscard]] int read_int(const YamlContext& context, const YAML::Node& node,
                            const std::string& path);

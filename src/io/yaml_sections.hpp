@@ -25,6 +25,19 @@ void read_specification(YamlContext& context, const YAML::Node& node, Scenario& 
 /// runs after read_specification.
 void read_metrics(YamlContext& context, const YAML::Node& node, Scenario& scenario);
 
+/// Warnings about a whole loaded scenario (context.warn), for what is valid but probably not
+/// meant: the robot starting in an obstacle or on the user, track files whose people are
+/// never present during the run, a sampled-data margin shorter than the hold period.
+void add_scenario_warnings(YamlContext& context, const Scenario& scenario);
+
+/// Warns when a region's vertices (at `at`, `path` e.g. `world.regions.Hall`) do not form a
+/// simple polygon: two edges cross or touch, or two consecutive ones fold back.
+void warn_if_not_simple(YamlContext& context, const YAML::Node& at, const std::string& path,
+                        const std::vector<Eigen::Vector2d>& vertices);
+/// Warns when the track file `source` (at `path`, e.g. `pedestrians.tracks[0]`) gave nobody:
+/// its window holds no sample of the file, or the file none at all.
+void warn_if_window_empty(YamlContext& context, const std::string& path, const TrackSource& source);
+
 /// The deep merge of `over` onto `base` used by `extends:` (docs/scenario.md): maps merge key
 /// by key, anything else in `over` replaces the base's value. Shares its values with both.
 [[nodiscard]] YAML::Node merge_documents(const YAML::Node& base, const YAML::Node& over);

@@ -103,4 +103,13 @@ bad_option "--duration: -2 s: must be > 0" --duration -2
 bad_option "--seed: 'x' is not a seed: expected an integer from 0 to 4294967295" --seed x
 bad_option "--seed: '-1' is not a seed" --seed -1
 
+# Warnings are printed by run too, on stderr, before the run.
+printf 'world: {discs: [{center: [0, 0], radius: 0.5}]}\nrobot: {initial: [0.7, 0, 0]}\n' \
+  >"$work/warn.yaml"
+set +e
+"$cbfstl" run "$work/warn.yaml" --duration 0.1 --no-report --out "$work/warn" >/dev/null \
+  2>"$work/warn.txt"
+set -e
+grep -qF "cbfstl run: warning: $work/warn.yaml:2:18: robot.initial = (0.7, 0): the robot starts 0.2 m from world.discs[0]" \
+  "$work/warn.txt" || fail "no start warning: $(cat "$work/warn.txt")"
 echo "io_run_cli: ok"

@@ -91,6 +91,31 @@ YAML
 run 2 validate "$work/compile.yaml"
 expect_in "$err" "cbfstl validate: error: $work/compile.yaml:5:24: 'robot.speed': signal 'robot.speed' is not part of the state" "stderr"
 
+# Warnings: valid, exit 0, each at its FILE:LINE:COL with the field and the value.
+cat >"$work/warn.yaml" <<'YAML'
+world:
+  discs: [{center: [0, 0], radius: 0.5}]
+  regions: {Bow: [[0, 0], [2, 2], [2, 0], [0, 2]]}
+robot: {initial: [0.7, 0, 90]}
+user: {initial: [0.9, 0.3]}
+controller: {sampling_period: 0.01}
+YAML
+run 0 validate "$work/warn.yaml"
+expect_in "$out" "warn.yaml: ok" "stdout"
+expect_in "$out" "  warning: $work/warn.yaml:3:18: world.regions.Bow = [...]: edges 0-1 and 2-3 cross" "stdout"
+expect_in "$out" "  warning: $work/warn.yaml:4:27: robot.initial[2] = 90: read as radians" "stdout"
+expect_in "$out" "  warning: $work/warn.yaml:4:18: robot.initial = (0.7, 0): the robot starts 0.2 m from world.discs[0]" "stdout"
+expect_in "$out" "  warning: $work/warn.yaml:5:17: user.initial = (0.9, 0.3): the user starts" "stdout"
+expect_in "$out" "  warning: $work/warn.yaml:6:31: controller.sampling_period = 0.01: shorter than" "stdout"
+run 0 validate "$work/ok.yaml"
+case "$out" in *warning*) fail "warnings for a clean scenario: $out" ;; esac
+
+# A 0-byte file is the empty scenario.
+: >"$work/empty.yaml"
+run 0 validate "$work/empty.yaml"
+expect_in "$out" "empty.yaml: ok" "stdout"
+expect_in "$out" "tasks: 0 (no specification)" "stdout"
+
 run 2 validate "$work/missing.yaml"
 expect_in "$err" "missing.yaml: no such scenario file" "stderr"
 run 2 validate

@@ -47,7 +47,10 @@ class TempDir {
 TEST(IoScenario, AnEmptyFileGivesTheDefaultsOfEverySettingsStruct) {
   const Scenario s = load("");
   EXPECT_EQ(s.name, "test");  // the file stem
-  EXPECT_EQ(settings_to_json(s.controller), settings_to_json(control::ControllerSettings{}));
+  // One exception: the sampled-data margin is the hold period's unless the file sets it.
+  control::ControllerSettings controller;
+  controller.sampling_period = sim::RunnerSettings{}.period;
+  EXPECT_EQ(settings_to_json(s.controller), settings_to_json(controller));
   EXPECT_EQ(settings_to_json(s.runner), settings_to_json(sim::RunnerSettings{}));
   EXPECT_EQ(settings_to_json(s.robot.omni3), settings_to_json(model::Omni3Settings{}));
   EXPECT_EQ(settings_to_json(s.user.follower), settings_to_json(sim::FollowerSettings{}));
@@ -360,7 +363,7 @@ TEST(IoScenario, TheShippedScenariosLoad) {
   const std::filesystem::path dir = std::filesystem::path(CBFSTL_SOURCE_DIR) / "scenarios";
   const Scenario minimal = load_scenario(dir / "minimal.yaml");
   EXPECT_EQ(minimal.name, "minimal");
-  EXPECT_EQ(settings_to_json(minimal.controller), settings_to_json(control::ControllerSettings{}));
+  EXPECT_EQ(settings_to_json(minimal.controller), settings_to_json(load("").controller));
 
   const Scenario reference = load_scenario(dir / "reference.yaml");
   EXPECT_EQ(reference.name, "reference");

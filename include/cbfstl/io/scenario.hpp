@@ -121,6 +121,11 @@ struct Scenario {
   /// `metrics.guiding`: the interval of the in-view ratio (default: detection to the end).
   GuidingPhase guiding;
 
+  /// What the loader found valid but probably not meant, one line each
+  /// `FILE:LINE:COL: FIELD.PATH = VALUE: message` (docs/scenario.md, "Warnings"); `cbfstl
+  /// validate` and `cbfstl run` print them.
+  std::vector<std::string> warnings;
+
   /// The runner's initial conditions (robot pose, user state).
   [[nodiscard]] sim::RunnerInitial initial() const;
 };

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -18,6 +20,7 @@
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/settings_visitor.hpp"
+#include "cbfstl/stl/parser.hpp"
 
 namespace cbfstl::io::internal {
 
@@ -32,8 +35,10 @@ class YamlContext {
   explicit YamlContext(std::string file_name) : file_name_(std::move(file_name)) {}
 
   /// A parsed document: its name for messages and the directory its relative paths are
-  /// relative to.
-  void add_document(std::string file_name, std::filesystem::path directory, const YAML::Node& root);
+  /// relative to; `text`, the YAML it was parsed from, lets verbatim_origin() place a value
+  /// inside it (empty: it cannot).
+  void add_document(std::string file_name, std::filesystem::path directory, const YAML::Node& root,
+                    std::string_view text = {});
 
   /// `FILE:LINE:COL` (1-based) of the node, or `FILE` for a node without a position.
   [[nodiscard]] std::string where(const YAML::Node& node) const;
@@ -48,8 +53,25 @@ class YamlContext {
   [[noreturn]] static void fail_in(const std::string& file_name, const YAML::Mark& mark,
                                    const std::string& text);
 
+  /// Where the string `value` read from the scalar `node` stands verbatim in its document's
+  /// text: the file, and the line and column of its first line, when every line of `value` is
+  /// found there with the same column (a `|` block scalar, or a one-line scalar without
+  /// escapes). Empty otherwise (a folded or escaped scalar, a document without its text).
+  [[nodiscard]] std::optional<stl::SourceOrigin> verbatim_origin(const YAML::Node& node,
+                                                                 std::string_view value) const;
+
   /// Remembers where the value at `path` was written.
   void record(const std::string& path, const YAML::Node& node);
+  /// The node last recorded at `path` (undefined when the file does not write it).
+  [[nodiscard]] YAML::Node recorded(const std::string& path) const;
+
+  /// Keeps the warning `FILE:LINE:COL: PATH = VALUE: message` at `node` (loading goes on):
+  /// a value that is valid but is probably not what the file means. `value` as it is shown
+  /// (the value read, or a default the file does not write).
+  void warn(const YAML::Node& node, const std::string& path, const std::string& value,
+            const std::string& message);
+  /// The warnings so far, in the order found.
+  [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
   /// Re-throws a setup error from the library (e.g. a settings struct's validate()) at the
   /// position of the value it names: the message's leading field path is matched against the
   /// recorded paths under `section` (most trailing components in common wins) and replaced by
@@ -62,6 +84,8 @@ class YamlContext {
     std::string file_name;
     std::filesystem::path directory;
     YAML::Node root;
+    // Shared: contexts are copied (a suite checks each scenario on a copy of its own).
+    std::shared_ptr<const std::string> text;
   };
   // The document holding the node, or null.
   [[nodiscard]] const Document* owner(const YAML::Node& node) const;
@@ -69,6 +93,7 @@ class YamlContext {
   std::string file_name_;
   std::vector<Document> documents_;
   std::vector<std::pair<std::string, YAML::Node>> values_;
+  std::vector<std::string> warnings_;
 };
 
 /// Whole-string number parse without locale or trailing text (a leading '+' is allowed).
@@ -87,7 +112,10 @@ class YamlContext {
 
 [[nodiscard]] double read_number(const YamlContext& context, const YAML::Node& node,
                                  const std::string& path);
-[[nodiscard]] double read_angle(const YamlContext& context, const YAML::Node& node,
+/// An angle (docs/scenario.md, Conventions): a number is radians, else `90 deg`, `1.5 rad`.
+/// A number beyond 2 pi in magnitude is still radians, with a warning that names the value in
+/// degrees (`rotation: 90` is almost certainly meant as degrees).
+[[nodiscard]] double read_angle(YamlContext& context, const YAML::Node& node,
                                 const std::string& path);
 [[nodiscard]] int read_int(const YamlContext& context, const YAML::Node& node,
                            const std::string& path);

@@ -47,6 +47,10 @@ std::string_view to_string(EventKind kind) noexcept {
       return "invalid_input";
     case EventKind::kCollisionStarted:
       return "collision_started";
+    case EventKind::kEscapeStarted:
+      return "escape_started";
+    case EventKind::kEscapeEnded:
+      return "escape_ended";
   }
   return "unknown";
 }
@@ -64,6 +68,8 @@ std::vector<Event> extract_events(std::span<const sim::TraceRecord> trace,
   bool detected = false;
   bool relaxed = false;
   double relaxed_since = 0.0;
+  bool escaping = false;
+  double escaping_since = 0.0;
   bool colliding = false;
   // The contacts give each collision its class; the clearance is sim::step_clearance, as in the
   // metrics.
@@ -116,6 +122,16 @@ std::vector<Event> extract_events(std::span<const sim::TraceRecord> trace,
                                         {"status", std::string(control::to_string(r.status))}});
     }
     relaxed = relaxed_now;
+
+    if (r.escaping && !escaping) {
+      escaping_since = r.time;
+      add(EventKind::kEscapeStarted, {{"robot_x", r.robot.x()}, {"robot_y", r.robot.y()}});
+    } else if (!r.escaping && escaping) {
+      add(EventKind::kEscapeEnded, {{"duration_s", r.time - escaping_since},
+                                    {"robot_x", r.robot.x()},
+                                    {"robot_y", r.robot.y()}});
+    }
+    escaping = r.escaping;
 
     switch (r.status) {
       case control::StepStatus::kInfeasible:

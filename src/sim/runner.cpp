@@ -148,6 +148,7 @@ void Runner::step(int k, TraceRecord& record) noexcept {
 
   record.stl_slack = result_.stl_slack;
   record.fov_slack = result_.fov_slack;
+  record.escaping = result_.escaping;
   record.status = result_.status;
   record.num_active = result_.num_active;
   format_active_rows(result_, record.active_text);

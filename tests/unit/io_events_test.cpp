@@ -270,6 +270,21 @@ TEST(IoEvents, EventsJsonIsAnArrayOfObjectsWithNullForNonFinite) {
   EXPECT_EQ(events_json({}), "[]\n");
 }
 
+TEST(IoEvents, EscapesStartAndEndWithWhereTheRobotWas) {
+  sim::Trace trace = quiet_trace(6);
+  for (const std::size_t k : {1u, 2u, 3u, 5u}) trace[k].escaping = true;
+  const auto events = extract_events(trace, kTasks, sim::World(), nullptr);
+  ASSERT_EQ(kinds(events),
+            (std::vector<EventKind>{EventKind::kEscapeStarted, EventKind::kEscapeEnded,
+                                    EventKind::kEscapeStarted}));
+  EXPECT_EQ(events[0].step, 1);
+  EXPECT_EQ(number(events[0], "robot_x"), 10.0);
+  EXPECT_EQ(events[1].step, 4);
+  EXPECT_NEAR(number(events[1], "duration_s"), 0.3, 1e-12);
+  EXPECT_EQ(number(events[1], "robot_x"), 40.0);
+  EXPECT_EQ(events[2].step, 5);  // still escaping at the end: no end event
+}
+
 TEST(IoEvents, EveryKindHasAName) {
   EXPECT_EQ(to_string(EventKind::kUserDetected), "user_detected");
   EXPECT_EQ(to_string(EventKind::kTaskCompleted), "task_completed");
@@ -277,6 +292,8 @@ TEST(IoEvents, EveryKindHasAName) {
   EXPECT_EQ(to_string(EventKind::kInfeasibleStep), "infeasible_step");
   EXPECT_EQ(to_string(EventKind::kSolverFailure), "solver_failure");
   EXPECT_EQ(to_string(EventKind::kCollisionStarted), "collision_started");
+  EXPECT_EQ(to_string(EventKind::kEscapeStarted), "escape_started");
+  EXPECT_EQ(to_string(EventKind::kEscapeEnded), "escape_ended");
 }
 
 TEST(IoEvents, AnUnknownTaskIndexIsAnError) {

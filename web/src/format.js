@@ -74,6 +74,8 @@ const EVENT_STYLES = {
   solver_failure: { label: "solver failure", color: "#a61e4d" },
   invalid_input: { label: "invalid input", color: "#a61e4d" },
   collision_started: { label: "collision", color: "#c92a2a" },
+  escape_started: { label: "standstill escape", color: "#7048e8" },
+  escape_ended: { label: "escape ended", color: "#b197fc" },
 };
 
 function eventStyle(kind) {

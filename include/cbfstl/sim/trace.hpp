@@ -59,6 +59,8 @@ struct TraceRecord {
 
   double stl_slack = 0.0;
   double fov_slack = 0.0;
+  /// The controller led a standstill escape this step (control::StepResult::escaping).
+  bool escaping = false;
   control::StepStatus status = control::StepStatus::kInvalidInput;
   int num_active = 0;  ///< active constraints of the QP
   /// The active constraints as text, e.g. "obstacles[0] people[2] speed_cap input[1]",

@@ -107,8 +107,8 @@ class PyController {
     people_.reserve(static_cast<std::size_t>(settings.people.max_people) + 1);
   }
 
-  PyStepResult step(double time, py::handle state, py::handle user, py::handle people,
-                    py::handle nominal) {
+  PyStepResult step(double time, ArrayLike state, ArrayLike user, ArrayLike people,
+                    ArrayLike nominal) {
     if (!std::isfinite(time)) throw py::value_error("time: expected a finite number");
     control::Observation obs;
     obs.time = time;
@@ -290,7 +290,7 @@ void bind_models(py::module_& m) {
           "The largest planar speed the input box allows [m/s].")
       .def(
           "state_derivative",
-          [](const model::RobotModel& r, py::handle state, py::handle u) {
+          [](const model::RobotModel& r, ArrayLike state, ArrayLike u) {
             const model::State x = as_vector<3>(state, "state", "[x, y, theta]");
             const model::State d = r.state_derivative(x, as_input(r, u, "u"));
             return copy_array(d.data(), 3);
@@ -298,7 +298,7 @@ void bind_models(py::module_& m) {
           py::arg("state"), py::arg("u"), "f(x) + g(x) u [m/s, m/s, rad/s].")
       .def(
           "integrate",
-          [](const model::RobotModel& r, py::handle state, py::handle u, double dt) {
+          [](const model::RobotModel& r, ArrayLike state, ArrayLike u, double dt) {
             if (!std::isfinite(dt)) throw py::value_error("dt: expected a finite number");
             const model::State x = as_vector<3>(state, "state", "[x, y, theta]");
             const model::State next = r.integrate(x, as_input(r, u, "u"), dt);
@@ -308,7 +308,7 @@ void bind_models(py::module_& m) {
           "The state after holding u for dt [s] (the model's exact zero-order-hold flow).")
       .def(
           "body_twist",
-          [](const model::RobotModel& r, py::handle state, py::handle u) {
+          [](const model::RobotModel& r, ArrayLike state, ArrayLike u) {
             const model::State x = as_vector<3>(state, "state", "[x, y, theta]");
             const model::Twist t = r.body_twist(x, as_input(r, u, "u"));
             return copy_array(t.data(), 3);
@@ -322,7 +322,7 @@ void bind_models(py::module_& m) {
       "max_wheel_speed [rad/s].")
       .def(
           "inverse",
-          [](const model::Omni3& r, py::handle twist) {
+          [](const model::Omni3& r, ArrayLike twist) {
             const Eigen::Vector3d w =
                 r.inverse(as_vector<3>(twist, "twist", "[v_bx, v_by, omega]"));
             return copy_array(w.data(), 3);
@@ -330,7 +330,7 @@ void bind_models(py::module_& m) {
           py::arg("twist"), "Wheel speeds [rad/s] for a body twist [m/s, m/s, rad/s].")
       .def(
           "forward",
-          [](const model::Omni3& r, py::handle wheels) {
+          [](const model::Omni3& r, ArrayLike wheels) {
             const model::Twist t = r.forward(as_vector<3>(wheels, "wheel_speeds", "[rad/s]"));
             return copy_array(t.data(), 3);
           },

@@ -127,7 +127,9 @@ class PyOfflineMonitor {
         columns_(signals_of(spec_->spec)),
         monitor_(spec_->spec.formula, columns_, &spec_->spec) {}
 
-  py::array_t<double> evaluate(const py::handle& trace, const py::handle& time) {
+  py::array_t<double> evaluate(TraceLike trace_argument, ColumnOrArray time_argument) {
+    const py::handle trace = trace_argument.value;
+    const py::handle time = time_argument.value;
     const std::vector<std::string> names = trace_names(trace);
     // Unknown signals: the library's message, positioned in the specification, with the
     // nearest of the trace's columns.
@@ -174,7 +176,7 @@ class PyOnlineMonitor {
         columns_(std::move(columns)),
         monitor_(spec_->spec.formula, columns_, &spec_->spec) {}
 
-  py::list push(double time, const py::handle& values) {
+  py::list push(double time, ArrayLike values) {
     const DoubleArray a = as_doubles(values, "values", false);
     if (a.ndim() > 1 || a.size() != static_cast<py::ssize_t>(columns_.size())) {
       throw py::value_error("values: expected " + std::to_string(columns_.size()) +
@@ -378,7 +380,7 @@ void bind_stl(py::module_& m) {
            py::arg("spec"), py::arg("settings") = py::none())
       .def(
           "update",
-          [](PyBarrier& b, double t, py::handle state, py::handle user) {
+          [](PyBarrier& b, double t, ArrayLike state, ArrayLike user) {
             b.barrier().update(b.input(t, state, user));
           },
           py::arg("t"), py::arg("state"), py::arg("user") = py::none(),
@@ -386,7 +388,7 @@ void bind_stl(py::module_& m) {
           "itself; call it only when evaluating the barrier by hand.")
       .def(
           "evaluate",
-          [](PyBarrier& b, double t, py::handle state, py::handle user) -> py::object {
+          [](PyBarrier& b, double t, ArrayLike state, ArrayLike user) -> py::object {
             stl::BarrierValue v;
             if (!b.barrier().evaluate(b.input(t, state, user), v)) return py::none();
             py::dict d;
@@ -436,8 +438,8 @@ void bind_stl(py::module_& m) {
       "The single reach-goal barrier of method.md's first example: h = eps - ||p - goal|| "
       "against the ramp gamma(t) from gamma0 to gamma_inf at rate l. A lighter stand-in for "
       "Barrier (what bench/control_step_bench.cpp enforces).")
-      .def(py::init([](py::handle goal, double epsilon, double gamma0, double gamma_inf,
-                       double rate, double deadline) {
+      .def(py::init([](ArrayLike goal, double epsilon, double gamma0, double gamma_inf, double rate,
+                       double deadline) {
              cbf::ReachGoalBarrierSettings s;
              s.goal = as_vector<2>(goal, "goal", "[x, y]");
              s.epsilon = epsilon;
@@ -453,7 +455,7 @@ void bind_stl(py::module_& m) {
            "epsilon), rate [1/s] > 0, deadline [s]. Raises cbfstl.Error for invalid values.")
       .def(
           "evaluate",
-          [](const PyReachGoal& g, double t, py::handle state) -> py::object {
+          [](const PyReachGoal& g, double t, ArrayLike state) -> py::object {
             cbf::BarrierSample sample;
             if (!g.barrier().evaluate_at(as_vector<3>(state, "state", "[x, y, theta]"), t,
                                          sample)) {

@@ -294,3 +294,17 @@ def test_standstill_escape_is_reported_and_reaches_the_goal():
         x = robot.integrate(x, r.command, 0.02)
     assert escaping > 0
     assert np.linalg.norm(x[:2] - [4.0, 0.0]) < 0.3
+
+
+def test_signatures_name_array_arguments_not_handle():
+    # help() shows each method's signature; array arguments read numpy.typing.ArrayLike.
+    seen = 0
+    for name in dir(cbfstl):
+        obj = getattr(cbfstl, name)
+        if not isinstance(obj, type):
+            continue
+        for attr in vars(obj).values():
+            doc = getattr(attr, "__doc__", None) or ""
+            assert "handle" not in doc.split("\n", 1)[0], (name, doc.split("\n", 1)[0])
+            seen += "ArrayLike" in doc
+    assert seen >= 8

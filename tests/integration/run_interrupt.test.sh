@@ -36,6 +36,14 @@ for signal in INT TERM; do
     "$cbfstl" run "$scenario" --duration 3000 --out "$work/out" --seed 2 >"$work/stdout" \
       2>"$work/stderr" &
     pid=$!
+    # The delays count from the staging directory's appearance: before it, the process may
+    # still be starting (under a sanitizer on a loaded machine, longer than 0.1 s), and a
+    # signal that lands before the tool installs its handler takes the default action.
+    for _ in $(seq 200); do
+      compgen -G "$work/.out.tmp.*" >/dev/null && break
+      kill -0 "$pid" 2>/dev/null || break
+      sleep 0.05
+    done
     sleep "$delay"
     kill -s "$signal" "$pid" 2>/dev/null || true
     code=0

@@ -6,6 +6,7 @@
 #include "cbfstl/cbf/field_of_view.hpp"
 #include "cbfstl/cbf/obstacles.hpp"
 #include "cbfstl/cbf/people.hpp"
+#include "cbfstl/cbf/safety_tasks.hpp"
 #include "cbfstl/cbf/speed_cap.hpp"
 #include "cbfstl/cbf/stl_barrier.hpp"
 #include "cbfstl/control/controller.hpp"

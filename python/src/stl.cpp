@@ -362,8 +362,9 @@ void bind_stl(py::module_& m) {
       "The time-varying barrier B(x, t) compiled from a specification (method.md section 3), "
       "with its gradient; give it to Controller(barrier=...) to enforce the specification.\n\n"
       "Barrier(spec, settings=None, **kwargs): settings under the scenario's "
-      "specification.barrier keys (policy, ramp, eta, margin, delta, gamma_inf_fraction, "
-      "kappa, max_speed, unbounded_rho_opt). max_speed should be the controller's.")
+      "specification.barrier keys (policy, ramp, hard_safety, eta, margin, delta, "
+      "gamma_inf_fraction, kappa, max_speed, unbounded_rho_opt). max_speed should be the "
+      "controller's.")
       .def(py::init([](std::shared_ptr<PySpecification> spec, const py::object& settings,
                        const py::kwargs& kwargs) {
              if (!spec) throw py::value_error("spec: expected a Specification");

@@ -104,14 +104,15 @@ Controller::Controller(const model::RobotModel& model, cbf::StaticObstacles obst
       problem_(qp::Capacity{num_inputs_ + 3,
                             obstacle_term_.max_rows() + people_term_.max_rows() +
                                 anticipation_term_.max_rows() + fov_term_.max_rows() +
-                                stl_term_.max_rows() + 1,  // + the fallback's no-closing row
+                                stl_term_.max_rows() + safety_task_term_.max_rows() +
+                                1,  // + the fallback's no-closing row
                             1}),
       qp_result_(problem_.capacity()),
       solver_(problem_.capacity(), with_least_violation(settings.solver, false)),
       fallback_solver_(problem_.capacity(), with_least_violation(settings.solver, true)) {
   samples_.resize(static_cast<std::size_t>(
       std::max({obstacle_term_.max_rows(), people_term_.max_rows(), anticipation_term_.max_rows(),
-                fov_term_.max_rows(), stl_term_.max_rows()})));
+                fov_term_.max_rows(), stl_term_.max_rows(), safety_task_term_.max_rows()})));
   people_buffer_.resize(static_cast<std::size_t>(settings.people.max_people));
   people_order_.resize(static_cast<std::size_t>(settings.people.max_people));
   g_.resize(model::kStateSize, num_inputs_);
@@ -123,6 +124,7 @@ Controller::Controller(const model::RobotModel& model, cbf::StaticObstacles obst
 
 void Controller::set_stl_barrier(cbf::BarrierProvider* provider) noexcept {
   stl_term_.set_provider(provider);
+  safety_task_term_.set_provider(provider);
 }
 
 void Controller::set_people_predictor(const cbf::PeoplePredictor* predictor) noexcept {
@@ -405,6 +407,8 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
   result.fallback = Fallback::kNone;
   result.people_slack = 0.0;
   result.escaping = false;
+  result.relaxed_safety_task = -1;
+  result.safety_task_violation = 0.0;
   result.qp_status = qp::Status::kInvalidInput;
   if (!validate_observation(obs)) return fail(StepStatus::kInvalidInput, result);
 
@@ -436,6 +440,10 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
     add_term_rows(anticipation_term_, TermKind::kAnticipation, input, settings_.anticipation_gain,
                   people_slack_column_, 0.0, result);
   }
+  // Static like the walls, so hard like them (in folded mode the provider has none to give).
+  // Before the soft rows: the provider then leaves these tasks out of the STL row.
+  add_term_rows(safety_task_term_, TermKind::kSafetyTasks, input, settings_.obstacle_gain, -1,
+                arc_dip_rate, result);
   add_soft_rows(input, result);
   result.escaping = plan_escape(input);
   build_cost(obs, false, result.escaping);
@@ -454,6 +462,7 @@ void Controller::step(const Observation& obs, StepResult& result) noexcept {
     case qp::Status::kSolved:
     case qp::Status::kInfeasible:
       fill_result(x, result);
+      if (result.fallback == Fallback::kLeastViolation) note_relaxed_safety_task(result);
       if (result.fallback != Fallback::kNone) {
         result.status = StepStatus::kInfeasible;
       } else {
@@ -493,6 +502,9 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
                   people_slack_column_, arc_dip_rate, result, people_rows);
     capped = cap_people_rows(people_first, people_rows);
   }
+  // The fallback keeps them hard with the obstacles: they are fixed sets too.
+  add_term_rows(safety_task_term_, TermKind::kSafetyTasks, input, settings_.obstacle_gain, -1,
+                arc_dip_rate, result);
   if (input.user != nullptr) add_no_closing_row(input.x, *input.user);
   add_soft_rows(input, result);
 
@@ -589,6 +601,22 @@ void Controller::fill_result(const model::State& x, StepResult& result) noexcept
         break;
     }
     result.active[static_cast<std::size_t>(result.num_active++)] = row;
+  }
+}
+
+void Controller::note_relaxed_safety_task(StepResult& result) const noexcept {
+  // A row counts as given up only beyond the solver's feasibility tolerance.
+  constexpr double kViolationTolerance = 1e-7;
+  for (int j = 0; j < num_row_terms_; ++j) {
+    const auto js = static_cast<std::size_t>(j);
+    if (row_term_[js] != TermKind::kSafetyTasks) continue;
+    for (int r = row_start_[js]; r < row_start_[js + 1]; ++r) {
+      const double deficit = problem_.b(r) - problem_.A.row(r).dot(qp_result_.u);
+      if (deficit > kViolationTolerance && deficit > result.safety_task_violation) {
+        result.safety_task_violation = deficit;
+        result.relaxed_safety_task = safety_task_term_.task(r - row_start_[js]);
+      }
+    }
   }
 }
 

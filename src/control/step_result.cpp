@@ -42,6 +42,8 @@ std::string_view to_string(TermKind kind) noexcept {
       return "fov";
     case TermKind::kStl:
       return "stl";
+    case TermKind::kSafetyTasks:
+      return "safety_tasks";
   }
   return "unknown";
 }

@@ -47,6 +47,8 @@ std::string_view to_string(EventKind kind) noexcept {
       return "invalid_input";
     case EventKind::kCollisionStarted:
       return "collision_started";
+    case EventKind::kSafetyTaskRelaxed:
+      return "safety_task_relaxed";
   }
   return "unknown";
 }
@@ -130,6 +132,11 @@ std::vector<Event> extract_events(std::span<const sim::TraceRecord> trace,
       case control::StepStatus::kSolved:
       case control::StepStatus::kRelaxed:
         break;
+    }
+    const auto relaxed_task = static_cast<std::size_t>(r.relaxed_safety_task);
+    if (r.relaxed_safety_task >= 0 && relaxed_task < task_names.size()) {
+      add(EventKind::kSafetyTaskRelaxed,
+          {{"task", task_names[relaxed_task]}, {"violation", r.safety_task_violation}});
     }
 
     const sim::StepClearance clearance = sim::step_clearance(

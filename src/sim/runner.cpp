@@ -149,6 +149,8 @@ void Runner::step(int k, TraceRecord& record) noexcept {
   record.stl_slack = result_.stl_slack;
   record.fov_slack = result_.fov_slack;
   record.status = result_.status;
+  record.relaxed_safety_task = result_.relaxed_safety_task;
+  record.safety_task_violation = result_.safety_task_violation;
   record.num_active = result_.num_active;
   format_active_rows(result_, record.active_text);
   record.iterations = result_.iterations;

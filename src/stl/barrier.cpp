@@ -82,6 +82,8 @@ struct SpecificationBarrier::Impl {
   std::vector<Gradient> literal_gradient;
   std::vector<double> task_value;
   std::vector<TaskGradient> task_gradient;
+  std::vector<int> hard_tasks;
+  std::vector<int> hard_rank;  // task -> its index in hard_tasks, -1 for a soft task
 
   [[nodiscard]] const internal::CompiledTask& task(int i) const { return program.tasks[i]; }
 
@@ -254,20 +256,39 @@ struct SpecificationBarrier::Impl {
     }
   }
 
-  bool evaluate(const BarrierInput& in, BarrierValue& out) noexcept {
+  // b_i and its gradient (time slot included) into slot n of task_value / task_gradient.
+  void task_barrier(int i, double t, int n) noexcept {
+    TaskGradient& tg = task_gradient[n];
+    const double rho = smooth(i, tg.data());
+    double slope = 0.0;
+    const double gam = gamma(i, t, &slope);
+    task_value[n] = rho - gam;
+    tg[kTimeSlot] = -slope;
+  }
+
+  bool evaluate(const BarrierInput& in, BarrierValue& out, int hard_left_out) noexcept {
     load(in);
     int n = 0;
     for (int i = 0; i < static_cast<int>(status.size()); ++i) {
       if (status[i].phase != TaskPhase::kActive) continue;
-      TaskGradient& tg = task_gradient[n];
-      const double rho = smooth(i, tg.data());
-      double slope = 0.0;
-      const double gam = gamma(i, in.t, &slope);
-      task_value[n] = rho - gam;
-      tg[kTimeSlot] = -slope;
-      ++n;
+      if (hard_rank[i] >= 0 && hard_rank[i] < hard_left_out) continue;
+      task_barrier(i, in.t, n++);
     }
     if (n == 0) return false;
+    write(in, n, out);
+    return true;
+  }
+
+  bool evaluate_task(int i, const BarrierInput& in, BarrierValue& out) noexcept {
+    if (status[i].phase != TaskPhase::kActive) return false;
+    load(in);
+    task_barrier(i, in.t, 0);
+    write(in, 1, out);
+    return true;
+  }
+
+  // B = smooth min of slots [0, n) and its derivatives into out.
+  void write(const BarrierInput& in, int n, BarrierValue& out) noexcept {
     TaskGradient g{};
     out.value = smooth_min(task_value.data(), task_gradient.data(), n, settings.eta, g);
     out.d_dx << g[internal::kRobotX], g[internal::kRobotY], g[internal::kRobotTheta];
@@ -277,7 +298,6 @@ struct SpecificationBarrier::Impl {
     // cannot be forwarded from the store buffer. Same products and sum as the dot product.
     out.d_dt = out.d_dt_explicit + (g[internal::kUserX] * in.user_velocity.x() +
                                     g[internal::kUserY] * in.user_velocity.y());
-    return true;
   }
 };
 
@@ -301,6 +321,12 @@ SpecificationBarrier::SpecificationBarrier(const Specification& spec,
     max_literals = std::max(max_literals, t.literal_end - t.literal_begin);
     impl_->uses_user = impl_->uses_user || t.info.uses_user;
   }
+  impl_->hard_rank.assign(n, -1);
+  for (int i = 0; i < n; ++i) {
+    if (!tasks[i].info.hard) continue;
+    impl_->hard_rank[i] = static_cast<int>(impl_->hard_tasks.size());
+    impl_->hard_tasks.push_back(i);
+  }
   impl_->literal_value.resize(max_literals);
   impl_->literal_gradient.resize(max_literals);
   impl_->task_value.resize(n);
@@ -318,9 +344,17 @@ void SpecificationBarrier::reset() noexcept {
 
 void SpecificationBarrier::update(const BarrierInput& input) noexcept { impl_->update(input); }
 
-bool SpecificationBarrier::evaluate(const BarrierInput& input, BarrierValue& out) noexcept {
-  return impl_->evaluate(input, out);
+bool SpecificationBarrier::evaluate(const BarrierInput& input, BarrierValue& out,
+                                    int hard_left_out) noexcept {
+  return impl_->evaluate(input, out, hard_left_out);
 }
+
+bool SpecificationBarrier::evaluate_task(int i, const BarrierInput& input,
+                                         BarrierValue& out) noexcept {
+  return impl_->evaluate_task(i, input, out);
+}
+
+std::span<const int> SpecificationBarrier::hard_tasks() const noexcept { return impl_->hard_tasks; }
 
 int SpecificationBarrier::num_tasks() const noexcept {
   return static_cast<int>(impl_->status.size());

@@ -306,6 +306,7 @@ class Compiler {
     task.node_end = program_.tape.size();
     task.literal_end = static_cast<int>(program_.literals.size());
     task.info.uses_user = (mask & ((1u << kUserX) | (1u << kUserY))) != 0u;
+    task.info.hard = is_static_safety(kind, interval, mask);
     if (rho_opt == kInf) rho_opt = settings_.unbounded_rho_opt;
     if (!(rho_opt > settings_.margin)) {
       fail(top, concat({"its best robustness rho_opt = ", format_number(rho_opt, false),
@@ -314,6 +315,17 @@ class Compiler {
     }
     task.info.rho_opt = rho_opt;
     program_.tasks.push_back(std::move(task));
+  }
+
+  // The hard-safety rule (docs/specification.md "Hard safety tasks"): an always-task from the
+  // start over the robot's position alone has a fixed set, like a wall, so a hard row can keep
+  // it without ever asking the impossible of a moving reference. A later window (switched on
+  // mid-run, possibly with the robot inside), the heading or the user keep it soft.
+  [[nodiscard]] bool is_static_safety(TaskKind kind, const TimeInterval& interval,
+                                      unsigned mask) const {
+    constexpr unsigned kPosition = (1u << kRobotX) | (1u << kRobotY);
+    return settings_.hard_safety == HardSafety::kAuto && kind == TaskKind::kAlways &&
+           interval.lower == 0.0 && mask != 0u && (mask & ~kPosition) == 0u;
   }
 
   // Anytime sequences: a task whose window starts at a > 0 is activated when the task with

@@ -141,6 +141,24 @@ TEST(IoEvents, RelaxationIntervalsAndFailedSteps) {
   EXPECT_EQ(events[6].step, 8);  // still relaxed at the end: no end event
 }
 
+TEST(IoEvents, ARelaxedSafetyTaskIsNamedAtEveryStepItIsRelaxed) {
+  sim::Trace trace = quiet_trace(4);
+  for (std::size_t k : {1u, 2u}) {
+    trace[k].status = StepStatus::kInfeasible;
+    trace[k].relaxed_safety_task = 1;
+    trace[k].safety_task_violation = 0.25 * static_cast<double>(k);
+  }
+  const auto events = extract_events(trace, kTasks, sim::World(), nullptr);
+  ASSERT_EQ(kinds(events),
+            (std::vector<EventKind>{EventKind::kInfeasibleStep, EventKind::kSafetyTaskRelaxed,
+                                    EventKind::kInfeasibleStep, EventKind::kSafetyTaskRelaxed}));
+  EXPECT_EQ(events[1].step, 1);
+  EXPECT_EQ(text(events[1], "task"), "stay");
+  EXPECT_EQ(number(events[1], "violation"), 0.25);
+  EXPECT_EQ(number(events[3], "violation"), 0.5);
+  EXPECT_EQ(to_string(EventKind::kSafetyTaskRelaxed), "safety_task_relaxed");
+}
+
 TEST(IoEvents, CollisionsStartWhenTheClearanceTurnsNegative) {
   sim::World world;
   world.add_disc({Eigen::Vector2d(0.0, 0.0), 1.0});

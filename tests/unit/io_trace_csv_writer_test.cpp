@@ -89,7 +89,9 @@ const char* const kHeader =
     "time,robot.x,robot.y,robot.theta,robot.speed,robot.vx,robot.vy,robot.omega,u0,u1,u2,"
     "user.x,user.y,user.vx,user.vy,user.heading,user.distance,user.detected,"
     "barrier.obstacles,barrier.people,barrier.anticipation,barrier.fov,barrier.stl,"
-    "rows.obstacles,rows.people,rows.anticipation,rows.fov,rows.stl,fov.h1,fov.h2,slack.stl,slack."
+    "barrier.safety_tasks,"
+    "rows.obstacles,rows.people,rows.anticipation,rows.fov,rows.stl,rows.safety_tasks,fov.h1,fov."
+    "h2,slack.stl,slack."
     "fov,status,"
     "active,qp.iterations,people.observed,people.dropped,step_time_us,spec_clock,"
     "task.reach.active,task.reach.gamma,task.reach.robustness,task.reach.done,"
@@ -114,10 +116,10 @@ std::string error_of(const sim::Trace& trace, std::span<const std::string> tasks
 TEST(IoTraceCsvWriter, WritesEveryFieldOfTwoRecordsExactly) {
   const std::string expected = std::string(kHeader) +
                                "0,1,2,0.5,0.25,0.125,0.25,-0.375,0.25,-0.5,1,3,4,0.5,0,0,2.5,0,1.5,"
-                               "inf,inf,inf,inf,1,0,0,0,0,"
+                               "inf,inf,inf,inf,0,1,0,0,0,0,0,"
                                "0.75,-0.125,0,0,0,2,7,1,0,12.5,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"
                                "0.02,1.005,2,0.49,0,0,0,0,0,0,0,2.9,4.1,-0.25,0.125,3,2.25,1,1.25,"
-                               "0.5,0.75,0.0625,-0.5,1,2,3,2,1,"
+                               "0.5,0.75,0.0625,-0.5,0,1,2,3,2,1,0,"
                                "1,2,0.5,0,1,3,12,2,1,-inf,0,1,-1,-0.75,1,1,0.25,0.375,0\n";
   EXPECT_EQ(csv(two_records()), expected);
 }
@@ -128,8 +130,8 @@ TEST(IoTraceCsvWriter, TheStepTimeColumnIsOptional) {
   EXPECT_NE(text.find(",people.dropped,spec_clock,"), std::string::npos);
   EXPECT_NE(text.find("\n0,1,2,0.5,"), std::string::npos);
   EXPECT_NE(text.find(",7,1,0,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"), std::string::npos) << text;
-  EXPECT_EQ(trace_columns(3, kTasks).size(), 46u);
-  EXPECT_EQ(trace_columns(3, kTasks, {.step_time = false}).size(), 45u);
+  EXPECT_EQ(trace_columns(3, kTasks).size(), 48u);
+  EXPECT_EQ(trace_columns(3, kTasks, {.step_time = false}).size(), 47u);
 }
 
 TEST(IoTraceCsvWriter, StatusIsWrittenAsItsCode) {

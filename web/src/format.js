@@ -74,6 +74,7 @@ const EVENT_STYLES = {
   solver_failure: { label: "solver failure", color: "#a61e4d" },
   invalid_input: { label: "invalid input", color: "#a61e4d" },
   collision_started: { label: "collision", color: "#c92a2a" },
+  safety_task_relaxed: { label: "safety task relaxed", color: "#c92a2a" },
 };
 
 function eventStyle(kind) {

@@ -29,6 +29,10 @@ class SpecBarrier final : public BarrierProvider {
   /// start(), when no task is active, or when the specification refers to the user and none
   /// is perceived. Never throws, never allocates.
   bool evaluate(const TermInput& input, BarrierSample& out) noexcept override;
+  /// The hard tasks' barriers b_i (stl::SpecificationBarrier::evaluate_task), the first
+  /// out.size() of them, written also when the user is not perceived (they do not read it).
+  int hard_rows(const TermInput& input, std::span<BarrierSample> out,
+                std::span<int> tasks) noexcept override;
 
   /// The plain input at a controller time and state (user left at zero when absent).
   [[nodiscard]] stl::BarrierInput to_input(double t, const model::State& x,
@@ -42,6 +46,13 @@ class SpecBarrier final : public BarrierProvider {
   bool started_ = true;
   double t0_ = 0.0;
   double last_update_ = kNaN;
+  // The time hard_rows() last handed hard tasks over and how many: evaluate() at that time
+  // leaves them out of B.
+  double hard_time_ = kNaN;
+  int hard_taken_ = 0;
+
+  // The task switches, once per new time.
+  void update_once(const stl::BarrierInput& in, double t) noexcept;
 };
 
 }  // namespace cbfstl::cbf

@@ -17,6 +17,15 @@ class BarrierProvider {
   /// B, dB/dx, dB/dt at (input.x, input.t). Returns false when no task is active (then no
   /// row is written).
   virtual bool evaluate(const TermInput& input, BarrierSample& out) noexcept = 0;
+  /// Hard safety rows (docs/specification.md "Hard safety tasks"): one barrier per active hard
+  /// task into out[0..k), its task index into tasks[0..k); returns k. A provider hands at most
+  /// out.size() of its hard tasks over and leaves exactly those out of the next evaluate() at
+  /// the same input.t, so a caller must ask for them first in every step; a provider nobody
+  /// asks keeps every task in its one row. Default: none. Never throws, never allocates.
+  virtual int hard_rows(const TermInput& /*input*/, std::span<BarrierSample> /*out*/,
+                        std::span<int> /*tasks*/) noexcept {
+    return 0;
+  }
 };
 
 /// A reach-goal barrier in the style of Lindemann & Dimarogonas, useful for tests and

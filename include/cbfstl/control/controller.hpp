@@ -2,7 +2,8 @@
 /// \file
 /// The controller: every step it assembles one QP from the constraint terms (method.md
 /// section 5), solves it and applies the relaxation ladder (docs/design/controller.md):
-///   hard    : static obstacles, people and the user, wheel box, planar speed cap (cone)
+///   hard    : static obstacles, the STL barrier's hard safety tasks, people and the user,
+///             wheel box, planar speed cap (cone)
 ///   soft    : the anticipating people rows, the FOV rows and the STL row, each group with
 ///             its own slack and weights
 ///   fallback: if the hard rows conflict (kInfeasible), a second QP keeps obstacles, the
@@ -19,6 +20,7 @@
 #include "cbfstl/cbf/obstacles.hpp"
 #include "cbfstl/cbf/people.hpp"
 #include "cbfstl/cbf/predicted_people.hpp"
+#include "cbfstl/cbf/safety_tasks.hpp"
 #include "cbfstl/cbf/stl_barrier.hpp"
 #include "cbfstl/control/liveness.hpp"
 #include "cbfstl/control/settings.hpp"
@@ -36,7 +38,8 @@ class Controller {
   Controller(const model::RobotModel& model, cbf::StaticObstacles obstacles,
              const ControllerSettings& settings = {});
 
-  /// The STL barrier to enforce (not owned; null = none).
+  /// The STL barrier to enforce (not owned; null = none); its hard safety tasks
+  /// (BarrierProvider::hard_rows) become hard rows, the rest its one soft row.
   void set_stl_barrier(cbf::BarrierProvider* provider) noexcept;
   /// Where the anticipating rows expect people to go (not owned; null = constant velocity).
   void set_people_predictor(const cbf::PeoplePredictor* predictor) noexcept;
@@ -124,6 +127,9 @@ class Controller {
   /// for it alone under the cap (then the first QP cannot be feasible).
   [[nodiscard]] bool any_row_out_of_reach(int first, int count) const noexcept;
   void fill_result(const model::State& x, StepResult& result) noexcept;
+  /// After a least-violation command: the hard safety task row it violated most, if any, into
+  /// result.relaxed_safety_task and safety_task_violation.
+  void note_relaxed_safety_task(StepResult& result) const noexcept;
 
   static constexpr int kAllRows = 1 << 30;
   void fail(StepStatus status, StepResult& result) noexcept;
@@ -135,6 +141,7 @@ class Controller {
   cbf::PredictedPeopleTerm anticipation_term_;
   cbf::FieldOfViewTerm fov_term_;
   cbf::StlBarrierTerm stl_term_;
+  cbf::SafetyTaskTerm safety_task_term_;
   Liveness liveness_;
 
   bool separate_safety_rows_ = true;

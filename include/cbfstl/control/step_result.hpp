@@ -47,8 +47,10 @@ enum class Fallback {
 [[nodiscard]] std::string_view to_string(Fallback fallback) noexcept;
 
 /// The constraint terms, in row order.
-enum class TermKind { kObstacles = 0, kPeople, kAnticipation, kFieldOfView, kStl };
-inline constexpr int kNumTermKinds = 5;
+/// kSafetyTasks: the STL barrier's hard safety tasks (cbf::SafetyTaskTerm), written before the
+/// soft rows but listed last so that the earlier kinds keep their indices.
+enum class TermKind { kObstacles = 0, kPeople, kAnticipation, kFieldOfView, kStl, kSafetyTasks };
+inline constexpr int kNumTermKinds = 6;
 [[nodiscard]] std::string_view to_string(TermKind kind) noexcept;
 
 struct TermReport {
@@ -81,6 +83,13 @@ struct StepResult {
   /// The step's cost followed a standstill escape (control::Liveness) instead of the nominal,
   /// with the STL row's slack made cheap; every hard row held as usual.
   bool escaping = false;
+  /// A hard safety task (TermKind::kSafetyTasks) the step could not keep: the task index
+  /// (BarrierProvider::hard_rows) of the row violated most, -1 when every such row held. Only
+  /// the least-violation fallback (Fallback::kLeastViolation) can violate one.
+  int relaxed_safety_task = -1;
+  /// How far that row was violated: (dh/dx)(f + g u) + dh/dt + k h below 0, with the sampled-
+  /// data margin [barrier unit/s]; 0 when none was.
+  double safety_task_violation = 0.0;
   std::array<TermReport, kNumTermKinds> terms{};
   std::array<ActiveRow, qp::kMaxVariables + qp::kMaxCones> active{};
   int num_active = 0;

@@ -29,6 +29,8 @@ enum class EventKind {
   kSolverFailure,      ///< a step with status kSolverFailure (one event per step)
   kInvalidInput,       ///< a step with status kInvalidInput (one event per step)
   kCollisionStarted,   ///< the clearance becomes < 0 (sim::step_clearance), with its class
+  /// a step that violated a hard safety task's row (one event per step), naming the task
+  kSafetyTaskRelaxed,
 };
 
 /// The name used in events.json, e.g. "task_completed".

@@ -38,6 +38,8 @@ inline constexpr std::array<std::pair<std::string_view, stl::BarrierPolicy>, 2> 
     {{"anytime", stl::BarrierPolicy::kAnytime}, {"lindemann", stl::BarrierPolicy::kLindemann}}};
 inline constexpr std::array<std::pair<std::string_view, stl::RampShape>, 2> kRampShapeNames{
     {{"linear", stl::RampShape::kLinear}, {"exponential", stl::RampShape::kExponential}}};
+inline constexpr std::array<std::pair<std::string_view, stl::HardSafety>, 2> kHardSafetyNames{
+    {{"auto", stl::HardSafety::kAuto}, {"none", stl::HardSafety::kNone}}};
 
 inline constexpr std::array<std::pair<std::string_view, control::HeadingPolicy>, 2>
     kHeadingPolicyNames{{{"fixed", control::HeadingPolicy::kFixed},
@@ -204,6 +206,7 @@ template <class V, SettingsOf<stl::BarrierSettings> S>
 void visit(V& v, S& s) {
   v.choice("policy", s.policy, kBarrierPolicyNames);
   v.choice("ramp", s.ramp, kRampShapeNames);
+  v.choice("hard_safety", s.hard_safety, kHardSafetyNames);
   v.field("eta", s.eta);
   v.field("margin", s.margin);
   v.field("delta", s.delta);

@@ -46,7 +46,7 @@ struct TraceRecord {
   /// Time since detection [s], the specification clock; NaN before detection.
   double spec_clock = kNaN;
 
-  /// Smallest barrier value per term (obstacles, people, fov, stl; control::TermKind order),
+  /// Smallest barrier value per term (control::TermKind order),
   /// +inf when the term wrote no row this step.
   std::array<double, control::kNumTermKinds> min_barrier{};
   std::array<int, control::kNumTermKinds> term_rows{};
@@ -60,6 +60,10 @@ struct TraceRecord {
   double stl_slack = 0.0;
   double fov_slack = 0.0;
   control::StepStatus status = control::StepStatus::kInvalidInput;
+  /// The hard safety task the step gave up (StepResult::relaxed_safety_task: the mission's task
+  /// index), -1 when none; and by how much [barrier unit/s].
+  int relaxed_safety_task = -1;
+  double safety_task_violation = 0.0;
   int num_active = 0;  ///< active constraints of the QP
   /// The active constraints as text, e.g. "obstacles[0] people[2] speed_cap input[1]",
   /// truncated with "..." when longer than the buffer.

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "cbfstl/stl/barrier_settings.hpp"
@@ -67,6 +68,9 @@ struct TaskInfo {
   int partner = -1;        ///< the other half of an until (-1 otherwise)
   double rho_opt = 0.0;    ///< best achievable robustness of psi_i (estimate) [predicate unit]
   bool uses_user = false;  ///< psi_i refers to user.x / user.y
+  /// A hard safety task (BarrierSettings::hard_safety): left out of B and enforced as its
+  /// own hard row b_i >= 0 (evaluate_task()) by a controller that takes hard rows.
+  bool hard = false;
 };
 
 /// Run-time state of a task.
@@ -104,8 +108,16 @@ class SpecificationBarrier {
   /// Never throws, never allocates.
   void update(const BarrierInput& input) noexcept;
   /// B, dB/dx, dB/dt at input with the task switches of the last update(). Returns false
-  /// (and leaves `out` alone) when no task is active. Never throws, never allocates.
-  bool evaluate(const BarrierInput& input, BarrierValue& out) noexcept;
+  /// (and leaves `out` alone) when no task is active. The first `hard_left_out` tasks of
+  /// hard_tasks() are left out of the smooth min, for a controller that enforces them as their
+  /// own rows (evaluate_task()). Never throws, never allocates.
+  bool evaluate(const BarrierInput& input, BarrierValue& out, int hard_left_out = 0) noexcept;
+  /// b_i = rho~(psi_i) - gamma_i(t) of task i alone, with its derivatives, as evaluate() would
+  /// give for a specification of that task only. Returns false (out untouched) when task i is
+  /// not active. Never throws, never allocates.
+  bool evaluate_task(int i, const BarrierInput& input, BarrierValue& out) noexcept;
+  /// The tasks with TaskInfo::hard, in task order.
+  [[nodiscard]] std::span<const int> hard_tasks() const noexcept;
 
   [[nodiscard]] int num_tasks() const noexcept;
   [[nodiscard]] const TaskInfo& task(int i) const noexcept;

@@ -26,9 +26,21 @@ enum class RampShape {
   kExponential,
 };
 
+/// Which always-tasks the controller enforces as hard rows instead of inside the soft STL row
+/// (docs/specification.md "Hard safety tasks").
+enum class HardSafety {
+  /// A static avoidance task is hard: `always` (unbounded or always[0,b]) over predicates
+  /// that read only the robot's position (not its heading, not the user), so that its set is
+  /// fixed like a wall's (default, beyond the paper).
+  kAuto,
+  /// Every task stays in the one soft STL row (the paper).
+  kNone,
+};
+
 struct BarrierSettings {
   BarrierPolicy policy = BarrierPolicy::kAnytime;
   RampShape ramp = RampShape::kLinear;
+  HardSafety hard_safety = HardSafety::kAuto;
   /// Smooth-min sharpness eta [1/predicate unit], > 0: B = -(1/eta) ln(sum o_i e^(-eta b_i)).
   /// method.md suggests 5-10; the smooth min undershoots the min by at most ln(p)/eta.
   double eta = 8.0;

@@ -15,6 +15,8 @@ function eventText(group) {
       return "relaxation started";
     case "relaxation_ended":
       return `relaxation ended (${formatNumber(d.duration_s)} s)`;
+    case "safety_task_relaxed":
+      return `${d.task} relaxed (hard safety task)`;
     case "collision_started": {
       // Who touched whom (summary.json's contacts): "pedestrian 3, walked into robot".
       const who = d.person !== null && d.person !== undefined ? `${d.with} ${d.person}` : d.with;

@@ -378,6 +378,14 @@ void bind_controller(py::module_& m) {
           "people_slack", [](const PyStepResult& r) { return r.result.people_slack; },
           "How far the fallback relaxed the people rows [m^2 of barrier]; 0 otherwise.")
       .def_property_readonly(
+          "relaxed_safety_task", [](const PyStepResult& r) { return r.result.relaxed_safety_task; },
+          "The hard safety task the least-violation command gave up (the barrier's task index, "
+          "the most violated), -1 when every safety-task row held.")
+      .def_property_readonly(
+          "safety_task_violation",
+          [](const PyStepResult& r) { return r.result.safety_task_violation; },
+          "How far that task's row was missed [barrier unit/s]; 0 when none was.")
+      .def_property_readonly(
           "escaping", [](const PyStepResult& r) { return r.result.escaping; },
           "The step followed a standstill escape (controller.liveness) instead of the nominal.")
       .def_property_readonly(

@@ -76,6 +76,7 @@ const EVENT_STYLES = {
   collision_started: { label: "collision", color: "#c92a2a" },
   escape_started: { label: "standstill escape", color: "#7048e8" },
   escape_ended: { label: "escape ended", color: "#b197fc" },
+  safety_task_relaxed: { label: "safety task relaxed", color: "#c92a2a" },
 };
 
 function eventStyle(kind) {

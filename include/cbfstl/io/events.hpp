@@ -31,6 +31,8 @@ enum class EventKind {
   kCollisionStarted,   ///< the clearance becomes < 0 (sim::step_clearance), with its class
   kEscapeStarted,      ///< the controller starts leading a standstill escape (control::Liveness)
   kEscapeEnded,        ///< the escape ends
+  /// a step that violated a hard safety task's row (one event per step), naming the task
+  kSafetyTaskRelaxed,
 };
 
 /// The name used in events.json, e.g. "task_completed".

@@ -72,6 +72,11 @@ rm -rf "$work/out"
 cp -r "$work/old" "$work/out"
 "$cbfstl" run "$scenario" --duration 600 --out "$work/out" --seed 2 >/dev/null 2>&1 &
 pid=$!
+# As above: the staging directory first (the tool has started), then the signal.
+for _ in $(seq 200); do
+  compgen -G "$work/.out.tmp.*" >/dev/null && break
+  sleep 0.05
+done
 sleep 0.2
 kill -s KILL "$pid"
 wait "$pid" 2>/dev/null || true

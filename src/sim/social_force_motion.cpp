@@ -72,12 +72,13 @@ void SocialForceMotion::reset(double t0) {
     agent.position = agent.route.front().position;
     agent.velocity.setZero();
   }
+  has_surroundings_ = false;
   update_presence(t0);
 }
 
 void SocialForceMotion::update_presence(double t) noexcept {
   for (Agent& agent : agents_) {
-    if (agent.phase == Phase::kWaiting && t >= agent.appear_time) {
+    if (agent.phase == Phase::kWaiting && t >= agent.appear_time && !entry_blocked(agent)) {
       agent.phase = Phase::kWalking;
       agent.position = agent.route.front().position;
       agent.next = agent.route.size() > 1 ? 1 : 0;
@@ -85,8 +86,23 @@ void SocialForceMotion::update_presence(double t) noexcept {
       // People walk into the scene: they start at the speed they want.
       if (agent.phase == Phase::kWalking) agent.velocity = desired_velocity(agent);
     }
-    if (agent.phase == Phase::kWalking && t > agent.vanish_time) agent.phase = Phase::kDone;
+    // One kept out past its vanish time never enters.
+    if (agent.phase != Phase::kDone && t > agent.vanish_time) agent.phase = Phase::kDone;
   }
+}
+
+bool SocialForceMotion::entry_blocked(const Agent& agent) const noexcept {
+  // The gap an entering person leaves to a body [m]: more than robot and person close in a
+  // step at walking speeds (a touch one step after entering would be a contact of its own).
+  constexpr double kEntryGap = 0.2;
+  if (!has_surroundings_) return false;
+  const Eigen::Vector2d& entry = agent.route.front().position;
+  const Surroundings& s = surroundings_;
+  const bool on_robot = settings_.robot_visible && (entry - s.robot_position).norm() <
+                                                       agent.radius + s.robot_radius + kEntryGap;
+  const bool on_user = settings_.user_visible &&
+                       (entry - s.user_position).norm() < agent.radius + s.user_radius + kEntryGap;
+  return on_robot || on_user;
 }
 
 Eigen::Vector2d SocialForceMotion::desired_velocity(const Agent& agent) const noexcept {
@@ -138,6 +154,8 @@ void SocialForceMotion::sample(double t, std::span<PedestrianSample> out) noexce
 }
 
 void SocialForceMotion::advance(double t, double dt, const Surroundings& surroundings) noexcept {
+  surroundings_ = surroundings;
+  has_surroundings_ = true;
   update_presence(t);
   if (!(dt > 0.0)) return;
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt / kMaxSubstep - 1e-9)));

@@ -243,6 +243,51 @@ TEST(SocialForceMotion, VisibleRobotIsAvoidedAnInvisibleOneIsWalkedThrough) {
   EXPECT_LT(min_robot_gap(straight), -0.5);  // it walked right through the robot's centre
 }
 
+TEST(SocialForceMotion, APersonDoesNotEnterIntoABodyItSeesButWaitsTillThePlaceIsClear) {
+  // The recording starts at t = 1 s where the robot stands until t = 2 s (a tracker may first
+  // see someone anywhere); then the robot is 5 m away.
+  TrackPedestrian track({{1.0, {0.0, 0.0}}, {4.0, {3.0, 0.0}}});
+  Crowd crowd({}, {track});
+  const auto around = [](double t) {
+    return robot_standing_at(t < 2.0 ? Eigen::Vector2d(0.0, 0.0) : Eigen::Vector2d(5.0, 0.0));
+  };
+  SocialForceMotion seen(crowd, {}, {});
+  const test::CrowdRun waited = test::drive(seen, 200, around);
+  EXPECT_FALSE(waited.at(50, 0).present);  // t = 1 s: its time, but the robot is there
+  EXPECT_FALSE(waited.at(99, 0).present);  // t = 1.98 s
+  int entered = -1;
+  for (int k = 0; k < waited.steps() && entered < 0; ++k) {
+    if (waited.at(k, 0).present) entered = k;
+  }
+  ASSERT_GE(entered, 100);
+  EXPECT_LE(entered, 101);  // within a step of the robot leaving
+  // At its first position, or one step's walk (1 m/s here) from it.
+  EXPECT_LT(waited.at(entered, 0).person.position.norm(), 1.01 * kPeriod);
+
+  // Within 0.2 m of the body's surface is not clear either; beyond it is.
+  const auto near = [](double gap) {
+    return [gap](double) { return robot_standing_at({0.25 + 0.3 + gap, 0.0}); };
+  };
+  SocialForceMotion close(crowd, {}, {});
+  EXPECT_FALSE(test::drive(close, 60, near(0.19)).at(50, 0).present);
+  SocialForceMotion clear(crowd, {}, {});
+  EXPECT_TRUE(test::drive(clear, 60, near(0.21)).at(50, 0).present);
+
+  // A robot it does not see does not keep it out.
+  SocialForceSettings invisible;
+  invisible.robot_visible = false;
+  SocialForceMotion unseen(crowd, {}, invisible);
+  EXPECT_TRUE(test::drive(unseen, 60, around).at(50, 0).present);
+
+  // Nor does anything keep it out past its recorded end (plus the slack): it never enters.
+  const auto parked = [](double) { return robot_standing_at({0.0, 0.0}); };
+  SocialForceSettings short_slack;
+  short_slack.track_end_slack = 1.0;  // gone after t = 5 s
+  SocialForceMotion blocked(crowd, {}, short_slack);
+  const test::CrowdRun never = test::drive(blocked, 400, parked);
+  for (int k = 0; k < never.steps(); ++k) ASSERT_FALSE(never.at(k, 0).present) << k;
+}
+
 TEST(SocialForceMotion, TheUserIsAvoidedUnlessInvisible) {
   Crowd crowd({walker({0.0, 0.0}, {10.0, 0.0}, 1.2)}, {});
   Surroundings around = nobody_around();

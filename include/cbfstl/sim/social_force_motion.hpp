@@ -10,7 +10,11 @@
 /// - A recorded person appears at its first sample's time and place and walks to its last
 ///   sample's position at its recording's mean speed (path length / duration), disappearing
 ///   on arrival or at its recorded end time plus track_end_slack.
-/// Agents appear at the first step at or after their start. Each period is integrated by
+/// Agents appear at the first step at or after their start, but not into a body they see:
+/// while the robot (if robot_visible) or the user (if user_visible) comes within 0.2 m of an
+/// agent's first position, it waits and enters when the place is clear, as a person arriving there
+/// would have stopped short (a recording's track may begin anywhere its tracker first saw someone,
+/// inside the robot too; a reactive person cannot be there). Each period is integrated by
 /// semi-implicit Euler in sub-steps of at most kMaxSubstep, speed capped at max_speed_factor
 /// times the agent's fastest leg (at least kStepAsideSpeed). Nothing is random: a crowd, a
 /// world and the same surroundings give the same motion.
@@ -62,8 +66,11 @@ class SocialForceMotion final : public CrowdMotion {
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
   };
 
-  // Agents whose time has come appear; those past their vanish time disappear.
+  // Agents whose time has come appear where their first position is clear of the bodies
+  // they see (as of the last advance(); none before the first); those past their vanish time
+  // disappear.
   void update_presence(double t) noexcept;
+  [[nodiscard]] bool entry_blocked(const Agent& agent) const noexcept;
   [[nodiscard]] Eigen::Vector2d desired_velocity(const Agent& agent) const noexcept;
   // Waypoint reached: the next one, or the end behaviour.
   void update_route(Agent& agent) const noexcept;
@@ -73,6 +80,8 @@ class SocialForceMotion final : public CrowdMotion {
   SocialForceSettings settings_;
   std::vector<Agent> agents_;
   std::vector<Eigen::Vector2d> accelerations_;  // one per agent, reused every sub-step
+  Surroundings surroundings_;                   // the robot and the user as of the last advance()
+  bool has_surroundings_ = false;
 };
 
 }  // namespace cbfstl::sim

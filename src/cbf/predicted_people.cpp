@@ -36,27 +36,49 @@ double worst_on_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
   return std::clamp(s, 0.0, 1.0);
 }
 
-/// By how much robot and person, the robot keeping velocity v and the person following its
-/// predicted path, stay clear of the grown clearance within the horizon [m] (< 0: they meet).
-double course_margin(const Eigen::Vector2d& p, const Eigen::Vector2d& v,
-                     const Eigen::Vector2d& start, std::span<const Eigen::Vector2d> path,
-                     double step, double clearance, double growth) noexcept {
+/// Where robot and person come nearest within the horizon, the robot keeping velocity v and
+/// the person following its predicted path: `margin` is by how much they then stay clear of
+/// the clearance grown to that time [m] (< 0: they meet), `time` when [s], `miss` the robot's
+/// offset from the person then.
+struct Approach {
+  double margin = std::numeric_limits<double>::infinity();
+  double time = 0.0;
+  Eigen::Vector2d miss = Eigen::Vector2d::Zero();
+};
+
+Approach closest_approach(const Eigen::Vector2d& p, const Eigen::Vector2d& v,
+                          const Eigen::Vector2d& start, std::span<const Eigen::Vector2d> path,
+                          double step, double clearance, double growth) noexcept {
   // Segment by segment both move linearly: the person along its path, the robot at v. The
   // closest approach of the offset o(s) = o0 + s w over the segment's [0, step].
+  Approach best;
+  double nearest = std::numeric_limits<double>::infinity();
   Eigen::Vector2d from = start;
   double time = 0.0;
-  double margin = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& to : path) {
-    const Eigen::Vector2d offset = from - (p + time * v);
-    const Eigen::Vector2d closing = (to - from) / step - v;
+    const Eigen::Vector2d offset = (p + time * v) - from;
+    const Eigen::Vector2d closing = v - (to - from) / step;
     const double closing2 = closing.squaredNorm();
     const double s = closing2 > 0.0 ? std::clamp(-offset.dot(closing) / closing2, 0.0, step) : 0.0;
-    margin = std::min(margin, (offset + s * closing).norm() - (clearance + growth * (time + s)));
+    const Eigen::Vector2d miss = offset + s * closing;
+    // Nearest by distance, the growth counted at that time: the growth would otherwise
+    // make the nearest point jump between the path's start and a later segment.
+    if (miss.norm() < nearest) {
+      nearest = miss.norm();
+      best = {nearest - (clearance + growth * (time + s)), time + s, miss};
+    }
     from = to;
     time += step;
   }
-  return margin;
+  return best;
 }
+
+/// Nearer in time than this [s], a closest approach counts as this near: the row asks the
+/// miss divided by the time left, which must stay bounded as the time goes to 0 (below it
+/// the hard row is binding anyway).
+constexpr double kMinLead = 0.5;
+/// A sideways step counts at least this much of itself towards the miss [1].
+constexpr double kMinAlignment = 0.5;
 
 }  // namespace
 
@@ -127,9 +149,51 @@ int PredictedPeopleTerm::write(const TermInput& input,
     // Off a collision course by m, the row is raised by kCourseGain m, and dropped where
     // that puts it out of reach: a row that appears and vanishes with the course would
     // switch the command back and forth.
-    const double course =
-        course_margin(p, input.velocity, person.position, predicted, step, clearance, growth);
+    const Approach approach =
+        closest_approach(p, input.velocity, person.position, predicted, step, clearance, growth);
+    const double course = approach.margin;
     if (course > kCourseCutoff) continue;
+    if (settings_.row == AnticipationRow::kCourse) {
+      // Met now or nearest now: the hard row says all this one would.
+      if (approach.time <= 0.0) continue;
+      // Changing the velocity by dv moves the closest approach by lead dv (the envelope
+      // theorem: the time of closest approach is stationary), so the row asks, along the
+      // miss direction n, the change that clears the person by then: n.(v - v0) >= -margin /
+      // lead, written as a sample with h = margin / lead, dh/dx = n, dh/dt = -n.v0. The
+      // controller's anticipation gain scales how much of it one step asks (1: all).
+      const double lead = std::max(approach.time, kMinLead);
+      const double miss = approach.miss.norm();
+      Eigen::Vector2d normal;
+      const double walking = person.velocity.norm();
+      double to_clear = course;
+      if (miss > kOnPath && walking > 0.0 && approach.miss.dot(person.velocity) > 0.0) {
+        // Ahead of the person at the closest approach: out of its way sideways, not on
+        // ahead of it, which a faster walker catches up with, to the side the robot would
+        // pass on. The sideways change moves the miss by its alignment with the miss
+        // direction (at least kMinAlignment counted).
+        const Eigen::Vector2d heading = person.velocity / walking;
+        const Eigen::Vector2d left(-heading.y(), heading.x());
+        const double side = approach.miss.dot(left);
+        normal = side >= 0.0 ? left : Eigen::Vector2d(-left);
+        to_clear = course / std::max(std::abs(side) / miss, kMinAlignment);
+      } else if (miss > kOnPath) {
+        normal = approach.miss / miss;
+      } else {
+        // Dead on course: pass on the person's left, the right of the robot's relative motion.
+        const Eigen::Vector2d relative = input.velocity - person.velocity;
+        const double speed = relative.norm();
+        normal = speed > 0.0 ? Eigen::Vector2d(relative.y(), -relative.x()) / speed
+                             : Eigen::Vector2d(0.0, 1.0);
+      }
+      // The row scaled by horizon / lead: its slack costs more the sooner the contact, so an
+      // imminent one outranks a task and a distant one yields to it.
+      const double urgency = settings_.horizon / lead;
+      BarrierSample& row = out[k++];
+      row.h = urgency * to_clear / lead;
+      row.dh_dx << urgency * normal.x(), urgency * normal.y(), 0.0;
+      row.dh_dt = -urgency * normal.dot(input.velocity);
+      continue;
+    }
     // h = min over the path of d(p, path point) - (D + growth * its time).
     double best = (p - person.position).norm() - clearance;
     Eigen::Vector2d nearest = person.position;

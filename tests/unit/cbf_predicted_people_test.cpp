@@ -1,5 +1,6 @@
 // Anticipating people rows: hand-worked values, the skip rule, the growing disc, the
-// derivatives against finite differences of the path, and a pluggable predictor.
+// derivatives against finite differences of the path, a pluggable predictor, and the course
+// rows' velocity-obstacle claim against a brute-force closest approach.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -23,6 +24,13 @@ AnticipationSettings straight(double horizon, double spread) {
   s.horizon = horizon;
   s.step = horizon > 0.0 ? horizon : 0.5;  // one segment
   s.spread = spread;
+  s.row = AnticipationRow::kPath;
+  return s;
+}
+
+AnticipationSettings course(double horizon) {
+  AnticipationSettings s = straight(horizon, 0.0);
+  s.row = AnticipationRow::kCourse;
   return s;
 }
 
@@ -163,6 +171,7 @@ TEST(PredictedPeopleTerm, AsksThePredictorItIsGiven) {
   settings.horizon = 2.0;
   settings.step = 0.5;
   settings.spread = 0.0;
+  settings.row = AnticipationRow::kPath;
   PredictedPeopleTerm term(settings, {});
   const Person person{{0.0, 0.0}, {1.0, 0.0}, 0.25};
   BarrierSample s;
@@ -197,6 +206,128 @@ TEST(PredictedPeopleTerm, OnlyPeopleOnACollisionCourseGetARow) {
   EXPECT_EQ(write_one(term, {4.0, 0.0}, crossing, s, {1.5, 0.0}), 0);
   // Driving into the crossing at the person's pace, it is: a row.
   EXPECT_EQ(write_one(term, {1.0, 0.0}, crossing, s, {1.0, 0.0}), 1);
+}
+
+// --- Course rows (the default) ----------------------------------------------------------
+
+// By how much a robot at p moving at v and a person at q walking at w stay clear of the
+// clearance within the horizon, by brute force over time.
+double brute_margin(const Eigen::Vector2d& p, const Eigen::Vector2d& v, const Eigen::Vector2d& q,
+                    const Eigen::Vector2d& w, double horizon) {
+  double best = 1e9;
+  for (int i = 0; i <= 300000; ++i) {
+    const double t = horizon * i / 300000.0;
+    best = std::min(best, ((p + t * v) - (q + t * w)).norm());
+  }
+  return best - kClearance;
+}
+
+TEST(PredictedPeopleTerm, CourseRowAsksTheChangeThatClearsThePersonByTheClosestApproach) {
+  const double horizon = 3.0;
+  const PredictedPeopleTerm term(course(horizon), {});
+  // Walking along x at 1 m/s at a robot standing 2 m ahead, 0.3 m to the side: they come
+  // nearest after 2 s, 0.3 m apart, 0.45 m inside the clearance.
+  const Person walker{{0.0, 0.0}, {1.0, 0.0}, 0.25};
+  const Eigen::Vector2d robot(2.0, 0.3);
+  BarrierSample s;
+  ASSERT_EQ(write_one(term, robot, walker, s), 1);
+  const double margin = 0.3 - kClearance;
+  const double lead = 2.0;
+  const double urgency = horizon / lead;
+  EXPECT_NEAR(s.h, urgency * margin / lead, kTol);
+  EXPECT_NEAR(s.dh_dx(0), 0.0, kTol);
+  EXPECT_NEAR(s.dh_dx(1), urgency, kTol);  // sideways, away from the walker's line
+  EXPECT_EQ(s.dh_dx(2), 0.0);
+  EXPECT_NEAR(s.dh_dt, 0.0, kTol);  // linearised at the robot's velocity: standing
+  // The claim behind it: a velocity change dv along n moves the closest approach by lead dv.
+  const Eigen::Vector2d n(0.0, 1.0);
+  constexpr double kDv = 1e-5;
+  const Eigen::Vector2d none = Eigen::Vector2d::Zero();
+  const double slope = (brute_margin(robot, kDv * n, walker.position, walker.velocity, horizon) -
+                        brute_margin(robot, none, walker.position, walker.velocity, horizon)) /
+                       kDv;
+  EXPECT_NEAR(slope, lead, 1e-3);
+  // The change the row asks at gain 1 (n.v >= -h / urgency) clears it to second order.
+  const double asked = -margin / lead;
+  EXPECT_NEAR(brute_margin(robot, asked * n, walker.position, walker.velocity, horizon), 0.0, 0.05);
+}
+
+TEST(PredictedPeopleTerm, CourseRowWeighsASoonerContactMore) {
+  const double horizon = 3.0;
+  const PredictedPeopleTerm term(course(horizon), {});
+  const Person walker{{0.0, 0.0}, {1.0, 0.0}, 0.25};
+  BarrierSample later;
+  BarrierSample sooner;
+  ASSERT_EQ(write_one(term, {2.0, 0.3}, walker, later), 1);   // nearest in 2 s
+  ASSERT_EQ(write_one(term, {1.0, 0.3}, walker, sooner), 1);  // in 1 s
+  // Twice the change asked (the same miss in half the time), and the row scaled by twice the
+  // urgency: its slack costs twice as much per unit.
+  EXPECT_NEAR(sooner.h / sooner.dh_dx(1), 2.0 * later.h / later.dh_dx(1), kTol);
+  EXPECT_NEAR(sooner.dh_dx(1), 2.0 * later.dh_dx(1), kTol);
+}
+
+TEST(PredictedPeopleTerm, AheadOfAWalkerTheCourseRowStepsOffItsLineNotOnAhead) {
+  const PredictedPeopleTerm term(course(3.0), {});
+  // The walker along +x at 1 m/s; the robot 3 m ahead, 1 m to its right, crossing its line at
+  // 0.5 m/s: nearest after 2.8 s at offset e = (0.2, 0.4), ahead of the walker. The row points
+  // straight off the walker's line (+y), not along e, and asks the change that clears e's
+  // margin counted by how much of a sideways step goes into it (0.4 / ||e||).
+  const Person walker{{0.0, 0.0}, {1.0, 0.0}, 0.25};
+  BarrierSample s;
+  ASSERT_EQ(write_one(term, {3.0, -1.0}, walker, s, {0.0, 0.5}), 1);
+  const double miss = std::hypot(0.2, 0.4);
+  const double lead = 2.8;
+  const double urgency = 3.0 / lead;
+  EXPECT_NEAR(s.dh_dx(0), 0.0, 1e-9);
+  EXPECT_NEAR(s.dh_dx(1), urgency, 1e-9);
+  EXPECT_NEAR(s.h, urgency * (miss - kClearance) / (0.4 / miss) / lead, 1e-9);
+  EXPECT_NEAR(s.dh_dt, -urgency * 0.5, 1e-9);
+}
+
+TEST(PredictedPeopleTerm, CourseRowsForMovingRobotsStandingPeopleAndDeadOnCourses) {
+  const PredictedPeopleTerm term(course(3.0), {});
+  BarrierSample s;
+  // Dead on course: pass on the walker's left (+y for a walker along +x).
+  ASSERT_EQ(write_one(term, {2.0, 0.0}, Person{{0.0, 0.0}, {1.0, 0.0}, 0.25}, s), 1);
+  EXPECT_NEAR(s.dh_dx(0), 0.0, kTol);
+  EXPECT_GT(s.dh_dx(1), 0.0);
+  // A robot driving at 1 m/s at a standing person 2 m ahead, 0.2 m to its left: a row that
+  // steers it right, round the person on the side it is already on; dh/dt = -n.v0 = 0.
+  ASSERT_EQ(write_one(term, {0.0, 0.0}, Person{{2.0, 0.2}, {0.0, 0.0}, 0.25}, s, {1.0, 0.0}), 1);
+  EXPECT_NEAR(s.dh_dx(0), 0.0, kTol);
+  EXPECT_LT(s.dh_dx(1), 0.0);
+  EXPECT_NEAR(s.dh_dt, 0.0, kTol);
+  // Moving apart, or nearest now: no row (the hard row holds the present).
+  EXPECT_EQ(write_one(term, {-2.0, 0.0}, Person{{0.0, 0.0}, {1.0, 0.0}, 0.25}, s), 0);
+  // Clear of the course by more than 1 m: no row.
+  EXPECT_EQ(write_one(term, {2.0, 2.0}, Person{{0.0, 0.0}, {1.0, 0.0}, 0.25}, s), 0);
+}
+
+TEST(PredictedPeopleTerm, CourseRowChangesSmoothlyAsTheRobotMoves) {
+  // A walker passing just beside a slow robot, its disc growing (spread 0.25): the margin
+  // with the growth is nearly as small at the start of the path as later, and a row that
+  // took its time from whichever is smaller jumped between the two (lead 0.1 s and 0.5 s:
+  // h 5x apart) and reversed the command every step. Over 2 m of robot positions in 1 mm
+  // steps the row must change by millimetres' worth, not jump.
+  AnticipationSettings settings;  // the defaults: 3 s, 0.5 s steps, spread 0.25
+  const PredictedPeopleTerm term(settings, {});
+  const Person walker{{0.0, 0.0}, {1.14, -0.05}, 0.25};
+  const Eigen::Vector2d v0(0.0, -0.06);
+  double last_h = 0.0;
+  bool have_last = false;
+  double largest_jump = 0.0;
+  for (int i = 0; i <= 2000; ++i) {
+    const Eigen::Vector2d robot(-1.0 + 1e-3 * i, -0.94);
+    BarrierSample s;
+    if (write_one(term, robot, walker, s, v0) != 1) {
+      have_last = false;
+      continue;
+    }
+    if (have_last) largest_jump = std::max(largest_jump, std::abs(s.h - last_h));
+    last_h = s.h;
+    have_last = true;
+  }
+  EXPECT_LT(largest_jump, 0.05);
 }
 
 TEST(AnticipationSettings, RejectsBadValuesNamingTheField) {

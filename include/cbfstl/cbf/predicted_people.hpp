@@ -1,21 +1,34 @@
 #pragma once
 /// \file
-/// Anticipating people rows (beyond the paper; docs/design/controller.md): for person j with
-/// predicted path P_j (its position now and at t + step, t + 2 step, ... up to the horizon,
-/// from a cbf::PeoplePredictor), the barrier keeps the robot off that path:
+/// Anticipating people rows (beyond the paper; docs/design/controller.md), one per person on
+/// or near a collision course, in one of two forms (AnticipationSettings::row).
+///
+/// **course** (the default), a velocity obstacle: with the robot keeping its recent velocity
+/// v0 and person j following its predicted path P_j, let t* be the time of their closest
+/// approach (by distance) within the horizon, e the robot's offset from the person then and
+/// m = ||e|| - (C_j + spread ||v_j|| t*) the margin (< 0: they meet). A velocity change dv moves
+/// e by t* dv (t* is stationary), so the row asks the change that clears the person by then:
+///     n^T (v - v0) >= -m / L,   L = max(t*, 0.5 s),   n = e / ||e||,
+/// scaled by horizon / L so that its slack costs more the sooner the contact. Where the
+/// robot would be ahead of the person (e . v_j > 0), n is the sideways direction off the
+/// person's line on the robot's side instead, and m is divided by |n . e| / ||e|| (at least
+/// 0.5): running on ahead of a walker, as the miss direction says there, only works against
+/// one slower than the robot. Dead on course, n points to the person's left. Written as a
+/// barrier sample: h = (horizon / L) m / L, dh/dx = (horizon / L) [n^T, 0],
+/// dh/dt = -(horizon / L) n^T v0; at anticipation gain 1 the row asks the whole change.
+///
+/// **path**, the robot standing: the barrier keeps the robot's position off the path:
 ///     h = min over s in [0, horizon] of ||p - P_j(s)|| - (C_j + spread ||v_j|| s),
-///     C_j = sqrt(D_j^2 + (||v_j|| / k)^2),  D_j = r_j + R + d_safe,  dh/dx = [n^T, 0],  dh/dt =
-///     -n^T v_j,  n = (p - c) / ||p - c||,
+///     dh/dx = [n^T, 0],  dh/dt = -n^T v_j,  n = (p - c) / ||p - c||,
 /// with c = P_j(s*) the minimising point of the polyline P_j (on the path itself, n is the
-/// normal to the person's left): a disc that grows as the prediction grows uncertain. The distance,
-/// not its square as in the hard rows: the squared distance's gradient vanishes on the path,
-/// exactly where the row must say which way to step. The path is taken to move with the person
-/// (dh/dt uses its velocity; exact for constant velocity, where P_j is a segment sliding at v_j). A
-/// person walking at the robot then puts the robot on its path long before the distance row binds,
-/// and the row asks the robot to step aside while it still can; a person crossing ahead makes it
-/// slow down or pass behind. These rows are soft (the controller gives them one slack): a path can
-/// cover the robot when nothing is wrong. The instantaneous people rows (cbf::PeopleTerm) stay the
-/// hard guarantee.
+/// normal to the person's left): a disc that grows as the prediction grows uncertain. The
+/// distance, not its square: the squared distance's gradient vanishes on the path, exactly
+/// where the row must say which way to step. Near the path's far end n points back along the
+/// path, so the row makes a robot ahead of a walker retreat rather than step aside.
+///
+/// In both, C_j = sqrt(D_j^2 + (||v_j|| / k)^2), D_j = r_j + R + d_safe (the hard rows' gain
+/// k). These rows are soft (the controller gives them one slack): a prediction can be wrong.
+/// The instantaneous people rows (cbf::PeopleTerm) stay the hard guarantee.
 
 #include <limits>
 
@@ -33,12 +46,22 @@ enum class PredictorKind {
   kRecording,         ///< the oracle: the crowd's own future (sim::RecordingPredictor)
 };
 
+/// What an anticipating row keeps the robot off (docs/design/controller.md).
+enum class AnticipationRow {
+  /// The closest approach of robot and person, both moving (a velocity obstacle): the row asks
+  /// the velocity change that clears the person within the time left to the closest approach.
+  kCourse,
+  /// The person's predicted path, the robot standing: the row keeps the robot's position off it.
+  kPath,
+};
+
 struct AnticipationSettings {
   /// How far ahead each person's path is predicted [s], >= 0; 0 = no anticipating rows (the
-  /// paper's controller). 1.5 s: on the real-crowds suite it buys the most contact-free
-  /// episodes of 1.5, 2.5 and 3.5 s (docs/evaluation.md); longer predictions of recorded
-  /// people are wrong too often.
-  double horizon = 1.5;
+  /// paper's controller). 3 s: a person closing at 2 m/s (1.3 m/s walking at a robot guiding
+  /// at 0.7 m/s) is then seen 6 m off, time for a sideways step of the clearance (0.8 m) at
+  /// half the speed cap with the user in tow; on the real-crowds suite the course rows do
+  /// better at 3 s than at 1.5 or 2 s (docs/evaluation.md).
+  double horizon = 3.0;
   /// Time between predicted points [s], > 0; the path has ceil(horizon / step) segments, at
   /// most kMaxPredictedPoints. For constant velocity one segment is exact.
   double step = 0.5;
@@ -55,6 +78,8 @@ struct AnticipationSettings {
   double velocity_smoothing = 0.5;
   /// constant_velocity (the default) or recording (an upper-bound experiment).
   PredictorKind predictor = PredictorKind::kConstantVelocity;
+  /// course (the default) or path: what the row keeps the robot off.
+  AnticipationRow row = AnticipationRow::kCourse;
   /// Throws cbfstl::Error naming the field and value.
   void validate() const;
 };
@@ -66,10 +91,10 @@ inline constexpr int kMaxPredictedPoints = 16;
 /// collision course with the robot: with the robot keeping its recent velocity
 /// (TermInput::velocity) and the person following its predicted path, m is how far
 /// they stay outside the grown clearance within the horizon (the velocity-obstacle test;
-/// m < 0: they meet). The row's h is raised by 4 max(0, m), and a person more than 1 m off
-/// course adds no row: the path alone would make the robot wait at every crossing it would
-/// clear, and a row that appeared and vanished with the course would make it chatter.
-/// Nor does one whose nearest path point is where it stands (the hard row holds that). The
+/// m < 0: they meet). A person more than 1 m off course adds no row: a path row alone would
+/// make the robot wait at every crossing it would clear, and a row that appeared and vanished
+/// with the course would make it chatter; a path row is raised by 4 max(0, m) so that it fades
+/// in. Nor does one nearest now (the hard row holds that). The
 /// user is never anticipated (it follows the robot, so its path points at it), nor a person
 /// with Person::anticipate false.
 class PredictedPeopleTerm final : public BarrierTerm {

@@ -49,6 +49,10 @@ inline constexpr std::array<std::pair<std::string_view, cbf::PredictorKind>, 2> 
     {{"constant_velocity", cbf::PredictorKind::kConstantVelocity},
      {"recording", cbf::PredictorKind::kRecording}}};
 
+inline constexpr std::array<std::pair<std::string_view, cbf::AnticipationRow>, 2>
+    kAnticipationRowNames{
+        {{"course", cbf::AnticipationRow::kCourse}, {"path", cbf::AnticipationRow::kPath}}};
+
 /// S is T or const T.
 template <class S, class T>
 concept SettingsOf = std::same_as<std::remove_const_t<S>, T>;
@@ -89,6 +93,7 @@ void visit(V& v, S& s) {
   v.field("spread", s.spread);
   v.field("velocity_smoothing", s.velocity_smoothing);
   v.choice("predictor", s.predictor, kPredictorNames);
+  v.choice("row", s.row, kAnticipationRowNames);
 }
 
 template <class V, SettingsOf<cbf::FieldOfViewSettings> S>

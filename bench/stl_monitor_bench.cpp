@@ -12,10 +12,10 @@
 #include <filesystem>
 #include <string>
 
+#include "cbfstl/io/trace_csv_reader.hpp"
 #include "cbfstl/stl/monitor.hpp"
 #include "cbfstl/stl/online_monitor.hpp"
 #include "cbfstl/stl/parser.hpp"
-#include "cbfstl/stl/trace_csv.hpp"
 
 namespace {
 
@@ -110,7 +110,7 @@ void BM_StlTraceCsvRead(benchmark::State& state) {
   const auto rows = static_cast<std::size_t>(state.range(0));
   const std::string path = write_csv(rows);
   for (auto _ : state) {
-    const cbfstl::stl::Trace trace = cbfstl::stl::read_trace_csv(path);
+    const cbfstl::stl::Trace trace = cbfstl::io::read_trace_csv(path);
     benchmark::DoNotOptimize(trace.times().data());
   }
   std::filesystem::remove(path);

@@ -14,9 +14,9 @@
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/scenario.hpp"
+#include "cbfstl/io/trace_csv_reader.hpp"
 #include "cbfstl/stl/monitor.hpp"
 #include "cbfstl/stl/parser.hpp"
-#include "cbfstl/stl/trace_csv.hpp"
 
 namespace cbfstl::app {
 namespace {
@@ -113,7 +113,7 @@ Signals evaluate(const stl::Specification& spec, const stl::Trace& trace, std::s
 
 int run_monitor(const MonitorOptions& options) {
   const stl::Specification spec = specification_for(options);
-  const stl::Trace trace = stl::read_trace_csv(options.trace);
+  const stl::Trace trace = io::read_trace_csv(options.trace);
   if (trace.empty()) throw Error(options.trace + ": the trace has no samples");
   const std::size_t first = start_index(trace, options.at);
   const Signals signals = evaluate(spec, trace, first, !options.signal.empty());

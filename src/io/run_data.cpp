@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "cbfstl/stl/trace_csv.hpp"
+#include "cbfstl/io/trace_csv_reader.hpp"
 
 namespace cbfstl::io {
 namespace {
@@ -45,7 +45,7 @@ nlohmann::json read_json(const std::filesystem::path& path) {
 
 stl::Trace read_csv(const std::filesystem::path& path) {
   // parse_trace_csv names the file, line and column of a malformed value.
-  return stl::parse_trace_csv(read_text(path), path.string());
+  return io::parse_trace_csv(read_text(path), path.string());
 }
 
 void require(bool ok, const std::filesystem::path& path, const std::string& what) {

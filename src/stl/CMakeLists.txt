@@ -8,7 +8,6 @@ cbfstl_add_module(stl
     parser.cpp
     suggest.cpp
     trace.cpp
-    trace_csv.cpp
     vocabulary.cpp
     barrier.cpp
     barrier_compile.cpp

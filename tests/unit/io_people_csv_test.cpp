@@ -8,7 +8,7 @@
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/people_csv.hpp"
-#include "cbfstl/stl/trace_csv.hpp"
+#include "cbfstl/io/trace_csv_reader.hpp"
 
 namespace cbfstl::io {
 namespace {
@@ -36,7 +36,7 @@ sim::Trace times(std::initializer_list<double> ts) {
 stl::Trace written(const sim::Crowd& crowd, const sim::Trace& trace) {
   std::ostringstream out;
   write_people_csv(out, crowd, sim::CrowdRecord::replay(crowd, trace), trace);
-  return stl::parse_trace_csv(out.str(), "people.csv");
+  return io::parse_trace_csv(out.str(), "people.csv");
 }
 
 double at(const stl::Trace& t, const std::string& column, std::size_t row) {
@@ -92,7 +92,7 @@ TEST(IoPeopleCsv, TheFileIsWrittenAtomically) {
   const sim::Trace trace = times({0.0, 0.1});
   write_people_csv_file(dir / "people.csv", two_pedestrians(),
                         sim::CrowdRecord::replay(two_pedestrians(), trace), trace);
-  const stl::Trace people = stl::read_trace_csv((dir / "people.csv").string());
+  const stl::Trace people = io::read_trace_csv((dir / "people.csv").string());
   EXPECT_EQ(people.size(), 2u);
   EXPECT_FALSE(std::filesystem::exists(dir / "people.csv.tmp"));
   const sim::Trace one = times({0.0});

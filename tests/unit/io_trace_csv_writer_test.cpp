@@ -13,10 +13,10 @@
 #include <sstream>
 
 #include "cbfstl/error.hpp"
+#include "cbfstl/io/trace_csv_reader.hpp"
 #include "cbfstl/io/trace_csv_writer.hpp"
 #include "cbfstl/stl/monitor.hpp"
 #include "cbfstl/stl/parser.hpp"
-#include "cbfstl/stl/trace_csv.hpp"
 
 namespace cbfstl::io {
 namespace {
@@ -145,7 +145,7 @@ TEST(IoTraceCsvWriter, StatusIsWrittenAsItsCode) {
       {control::StepStatus::kInvalidInput, 4.0}};
   for (const auto& [status, code] : codes) {
     trace[0].status = status;
-    const stl::Trace t = stl::parse_trace_csv(csv(trace), "t");
+    const stl::Trace t = io::parse_trace_csv(csv(trace), "t");
     EXPECT_EQ(t.column(*t.find("status"))[0], code) << control::to_string(status);
   }
 }
@@ -156,7 +156,7 @@ TEST(IoTraceCsvWriter, TheMonitorsReaderReadsItBackBitForBit) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      ("cbfstl_io_trace_" + std::to_string(::getpid()) + ".csv");
   write_trace_csv_file(path, trace, kTasks);
-  const stl::Trace file = stl::read_trace_csv(path.string());
+  const stl::Trace file = io::read_trace_csv(path.string());
   std::filesystem::remove(path);
 
   EXPECT_EQ(file.names(), trace_columns(3, kTasks));
@@ -213,7 +213,7 @@ TEST(IoTraceCsvWriter, AnyTraceIsWrittenInShortestRoundTripText) {
   }
   EXPECT_EQ(text, expected);
 
-  const stl::Trace back = stl::parse_trace_csv(text, "any.csv");
+  const stl::Trace back = io::parse_trace_csv(text, "any.csv");
   ASSERT_EQ(back.size(), rows);
   for (std::size_t k = 0; k < rows; ++k) {
     ASSERT_EQ(back.times()[k], times[k]);
@@ -242,7 +242,7 @@ TEST(IoTraceCsvWriter, LongTracesCrossTheWritersChunksIntact) {
   const stl::Trace trace(names, times, columns);
   std::ostringstream out;
   write_trace_csv(out, trace);
-  const stl::Trace back = stl::parse_trace_csv(out.str(), "long.csv");
+  const stl::Trace back = io::parse_trace_csv(out.str(), "long.csv");
   ASSERT_EQ(back.size(), rows);
   for (std::size_t c = 0; c < names.size(); ++c) {
     for (std::size_t k = 0; k < rows; ++k) ASSERT_EQ(back.column(c)[k], columns[c][k]);
@@ -251,7 +251,7 @@ TEST(IoTraceCsvWriter, LongTracesCrossTheWritersChunksIntact) {
 
 TEST(IoTraceCsvWriter, ASpecificationOverTheNavigationNamesEvaluatesOnTheFile) {
   const sim::Trace trace = two_records();
-  const stl::Trace file = stl::parse_trace_csv(csv(trace), "trace.csv");
+  const stl::Trace file = io::parse_trace_csv(csv(trace), "trace.csv");
   const stl::Trace memory = to_stl_trace(trace, kTasks);
   // G speed <= 0.5: min(0.5 - 0.25, 0.5 - 0); F user.x < 2.95: max(2.95 - 3, 2.95 - 2.9);
   // F reach done: max(0 - 0.5, 1 - 0.5); the positions and heading are columns too.
@@ -302,7 +302,7 @@ TEST(IoTraceCsvWriter, EqualTracesGiveIdenticalBytesAndTheNumbersRoundTrip) {
   EXPECT_EQ(text, csv(b, tasks));
 
   // Shortest round-trip text: reading back gives exactly the doubles written.
-  const stl::Trace back = stl::parse_trace_csv(text, "t");
+  const stl::Trace back = io::parse_trace_csv(text, "t");
   const stl::Trace memory = to_stl_trace(a, tasks);
   for (std::size_t c = 0; c < back.names().size(); ++c) {
     for (std::size_t i = 0; i < back.size(); ++i) {

@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "cbfstl/error.hpp"
-#include "cbfstl/stl/trace_csv.hpp"
+#include "cbfstl/io/trace_csv_reader.hpp"
 #include "cbfstl/video/run_files.hpp"
 #include "cbfstl/video/scene.hpp"
 #include "support/video_fixtures.hpp"
@@ -162,8 +162,8 @@ TEST(VideoRunFiles, AMissingColumnNamesTheFileAndTheColumn) {
   const Scene scene = parse_scene_json(test::video_scene_json(), "scene.json");
   const std::string trace = replaced(test::video_trace_csv(), "fov.h1", "fov.hx");
   try {
-    const RunFiles run(scene, stl::parse_trace_csv(trace, "run/trace.csv"),
-                       stl::parse_trace_csv(test::video_people_csv(), "run/people.csv"),
+    const RunFiles run(scene, io::parse_trace_csv(trace, "run/trace.csv"),
+                       io::parse_trace_csv(test::video_people_csv(), "run/people.csv"),
                        "run/trace.csv", "run/people.csv");
     FAIL() << "no error";
   } catch (const Error& e) {
@@ -171,8 +171,8 @@ TEST(VideoRunFiles, AMissingColumnNamesTheFileAndTheColumn) {
   }
   const std::string people = replaced(test::video_people_csv(), "p0.present", "p0.here");
   try {
-    const RunFiles run(scene, stl::parse_trace_csv(test::video_trace_csv(), "run/trace.csv"),
-                       stl::parse_trace_csv(people, "run/people.csv"), "run/trace.csv",
+    const RunFiles run(scene, io::parse_trace_csv(test::video_trace_csv(), "run/trace.csv"),
+                       io::parse_trace_csv(people, "run/people.csv"), "run/trace.csv",
                        "run/people.csv");
     FAIL() << "no error";
   } catch (const Error& e) {
@@ -185,8 +185,8 @@ TEST(VideoRunFiles, ATaskOfTheSceneNeedsItsColumns) {
       replaced(test::video_scene_json(), "\"name\": \"stay\"", "\"name\": \"other\"");
   try {
     const RunFiles run(parse_scene_json(text, "scene.json"),
-                       stl::parse_trace_csv(test::video_trace_csv(), "run/trace.csv"),
-                       stl::parse_trace_csv(test::video_people_csv(), "run/people.csv"),
+                       io::parse_trace_csv(test::video_trace_csv(), "run/trace.csv"),
+                       io::parse_trace_csv(test::video_people_csv(), "run/people.csv"),
                        "run/trace.csv", "run/people.csv");
     FAIL() << "no error";
   } catch (const Error& e) {

@@ -4,7 +4,7 @@
 /// viewer can draw them without re-simulating the crowd. Header
 /// `time,p0.x,p0.y,p0.vx,p0.vy,p0.present,p1.x,...` with the names of pedestrian_names(); the
 /// same CSV rules as trace.csv (shortest round-trip numbers, `\n` line ends), so
-/// stl::read_trace_csv reads it. Format in docs/outputs.md.
+/// io::read_trace_csv reads it. Format in docs/outputs.md.
 
 #include <filesystem>
 #include <iosfwd>

@@ -6,7 +6,7 @@
 /// (`robot.x`, `robot.speed`, `user.x`, ...), so `cbfstl monitor --trace trace.csv` evaluates
 /// a scenario's specification on the file directly.
 ///
-/// Every value is a number stl::read_trace_csv accepts: codes for the step status, 0/1 for
+/// Every value is a number io::read_trace_csv accepts: codes for the step status, 0/1 for
 /// flags, `inf`/`-inf` for infinite values, and never NaN (the reader rejects it): a value that
 /// does not exist at a step is written as -inf (trace_value()). Numbers are the shortest text
 /// that reads back to the same double (std::to_chars), so equal traces give identical bytes.
@@ -60,8 +60,8 @@ void write_trace_csv_file(const std::filesystem::path& path,
 
 /// Any trace as CSV: the header `time,<names>`, then one `\n`-terminated row per sample, every
 /// number the shortest text that reads back to the same double (std::to_chars; `inf`, `-inf`;
-/// a NaN, which stl::read_trace_csv rejects, as -inf like trace_value()). Reading the text back
-/// with stl::parse_trace_csv gives `trace` exactly. trace.csv and people.csv are written so.
+/// a NaN, which io::read_trace_csv rejects, as -inf like trace_value()). Reading the text back
+/// with io::parse_trace_csv gives `trace` exactly. trace.csv and people.csv are written so.
 void write_trace_csv(std::ostream& out, const stl::Trace& trace);
 
 /// write_trace_csv(out, trace) into `path`, atomically (write_file_atomically).

@@ -1,4 +1,4 @@
-#include "cbfstl/stl/trace_csv.hpp"
+#include "cbfstl/io/trace_csv_reader.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "cbfstl/error.hpp"
 #include "stl/huge_pages.hpp"
 
-namespace cbfstl::stl {
+namespace cbfstl::io {
 namespace {
 
 struct Field {
@@ -73,7 +73,7 @@ class TraceBuilder {
   void reserve(std::size_t rows) {
     const auto grow = [rows](std::vector<double>& v) {
       v.reserve(v.size() + rows);
-      internal::advise_huge_pages(v.data(), v.capacity() * sizeof(double));
+      stl::internal::advise_huge_pages(v.data(), v.capacity() * sizeof(double));
     };
     grow(times_);
     for (auto& c : columns_) grow(c);
@@ -81,9 +81,9 @@ class TraceBuilder {
   [[nodiscard]] bool have_header() const noexcept { return have_header_; }
   [[nodiscard]] std::size_t rows() const noexcept { return times_.size(); }
 
-  Trace finish() {
+  stl::Trace finish() {
     if (!have_header_) throw Error(name_ + ": empty file: expected a header with a 'time' column");
-    return Trace(std::move(names_), std::move(times_), std::move(columns_));
+    return stl::Trace(std::move(names_), std::move(times_), std::move(columns_));
   }
 
  private:
@@ -211,7 +211,7 @@ const char* feed_lines(TraceBuilder& builder, const char* begin, const char* end
 
 }  // namespace
 
-Trace parse_trace_csv(const std::string& text, const std::string& name) {
+stl::Trace parse_trace_csv(const std::string& text, const std::string& name) {
   TraceBuilder builder(name);
   std::size_t line_number = 0;
   const char* rest = feed_lines(builder, text.data(), text.data() + text.size(), line_number);
@@ -220,7 +220,7 @@ Trace parse_trace_csv(const std::string& text, const std::string& name) {
   return builder.finish();
 }
 
-Trace read_trace_csv(const std::string& path) {
+stl::Trace read_trace_csv(const std::string& path) {
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
                                                              &std::fclose);
   if (!file) throw Error(path + ": cannot open trace file");
@@ -261,4 +261,4 @@ Trace read_trace_csv(const std::string& path) {
   return builder.finish();
 }
 
-}  // namespace cbfstl::stl
+}  // namespace cbfstl::io

@@ -11,9 +11,9 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "cbfstl/stl/trace_csv.hpp"
+#include "cbfstl/io/trace_csv_reader.hpp"
 
-namespace cbfstl::stl {
+namespace cbfstl::io {
 namespace {
 
 std::string error_of(const std::string& text) {
@@ -25,8 +25,9 @@ std::string error_of(const std::string& text) {
   return "(no error)";
 }
 
-TEST(StlTraceCsv, ReadsColumnsInOrder) {
-  const Trace t = parse_trace_csv("robot.x, time ,req\r\n1.5,0,-1\r\n\n2.5, 0.25 ,inf\r\n", "t");
+TEST(IoTraceCsvReader, ReadsColumnsInOrder) {
+  const stl::Trace t =
+      parse_trace_csv("robot.x, time ,req\r\n1.5,0,-1\r\n\n2.5, 0.25 ,inf\r\n", "t");
   ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t.names(), (std::vector<std::string>{"robot.x", "req"}));
   EXPECT_EQ(t.times()[1], 0.25);
@@ -36,11 +37,11 @@ TEST(StlTraceCsv, ReadsColumnsInOrder) {
   EXPECT_FALSE(t.find("time").has_value());
 }
 
-TEST(StlTraceCsv, HeaderOnlyIsAnEmptyTrace) {
+TEST(IoTraceCsvReader, HeaderOnlyIsAnEmptyTrace) {
   EXPECT_TRUE(parse_trace_csv("time,x\n", "t").empty());
 }
 
-TEST(StlTraceCsv, MalformedInputNamesPositionAndValue) {
+TEST(IoTraceCsvReader, MalformedInputNamesPositionAndValue) {
   EXPECT_EQ(error_of(""), "t.csv: empty file: expected a header with a 'time' column");
   EXPECT_EQ(error_of("t,x\n0,1\n"), "t.csv:1:1: the header has no 'time' column (found 't,x')");
   EXPECT_EQ(error_of("time,x,x\n"), "t.csv:1:8: column 'x' repeated");
@@ -77,13 +78,13 @@ std::string numbered_rows(int rows, const std::string& eol) {
   return text;
 }
 
-TEST(StlTraceCsv, FileIsReadInChunksLikeTheText) {
+TEST(IoTraceCsvReader, FileIsReadInChunksLikeTheText) {
   // About 3 MB: several 1 MiB chunks, lines split across chunk boundaries.
   for (const std::string eol : {"\n", "\r\n"}) {
     const std::string text = numbered_rows(90000, eol);
-    const std::string path = temp_path("stl_trace_csv_chunks");
+    const std::string path = temp_path("io_trace_csv_reader_chunks");
     write_file(path, text.substr(0, text.size() - eol.size()));  // no newline at the end
-    const Trace from_file = read_trace_csv(path);
+    const stl::Trace from_file = read_trace_csv(path);
     std::filesystem::remove(path);
     ASSERT_EQ(from_file.size(), 90000u);
     for (std::size_t k = 0; k < from_file.size(); k += 997) {
@@ -91,16 +92,16 @@ TEST(StlTraceCsv, FileIsReadInChunksLikeTheText) {
       EXPECT_EQ(from_file.column(0)[k], static_cast<double>(k));
       EXPECT_EQ(from_file.column(1)[k], -0.25 * static_cast<double>(k));
     }
-    const Trace from_text = parse_trace_csv(text, path);
+    const stl::Trace from_text = parse_trace_csv(text, path);
     EXPECT_TRUE(std::equal(from_file.times().begin(), from_file.times().end(),
                            from_text.times().begin(), from_text.times().end()));
   }
 }
 
-TEST(StlTraceCsv, ErrorsDeepInAFileNameTheirLine) {
+TEST(IoTraceCsvReader, ErrorsDeepInAFileNameTheirLine) {
   std::string text = numbered_rows(80000, "\n");
   text += "10000.5,1,zz\n";
-  const std::string path = temp_path("stl_trace_csv_late_error");
+  const std::string path = temp_path("io_trace_csv_reader_late_error");
   write_file(path, text);
   std::string message = "(no error)";
   try {
@@ -112,7 +113,7 @@ TEST(StlTraceCsv, ErrorsDeepInAFileNameTheirLine) {
   EXPECT_EQ(message, path + ":80002:11: value 'zz' in column 'b' is not a number");
 }
 
-TEST(StlTraceCsv, LineLongerThanAChunk) {
+TEST(IoTraceCsvReader, LineLongerThanAChunk) {
   // 150 000 columns: a header line of about 1.2 MB.
   std::string header = "time";
   std::string row = "0";
@@ -120,17 +121,17 @@ TEST(StlTraceCsv, LineLongerThanAChunk) {
     header.append(",c").append(std::to_string(c));
     row.append(",").append(std::to_string(c % 7));
   }
-  const std::string path = temp_path("stl_trace_csv_long_line");
+  const std::string path = temp_path("io_trace_csv_reader_long_line");
   write_file(path, header + "\n" + row + "\n");
-  const Trace t = read_trace_csv(path);
+  const stl::Trace t = read_trace_csv(path);
   std::filesystem::remove(path);
   ASSERT_EQ(t.names().size(), 150000u);
   ASSERT_EQ(t.size(), 1u);
   EXPECT_EQ(t.column(149999)[0], 149999 % 7);
 }
 
-TEST(StlTraceCsv, PaddedAndSignedValuesTakeTheGeneralPath) {
-  const Trace t = parse_trace_csv("time,x\n  \t \n0 , +2\n1,\t-3 \r\n", "t");
+TEST(IoTraceCsvReader, PaddedAndSignedValuesTakeTheGeneralPath) {
+  const stl::Trace t = parse_trace_csv("time,x\n  \t \n0 , +2\n1,\t-3 \r\n", "t");
   ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t.column(0)[0], 2);
   EXPECT_EQ(t.column(0)[1], -3);
@@ -138,7 +139,7 @@ TEST(StlTraceCsv, PaddedAndSignedValuesTakeTheGeneralPath) {
   EXPECT_EQ(error_of("time,x\n0,1 2\n"), "t.csv:2:3: value '1 2' in column 'x' is not a number");
 }
 
-TEST(StlTraceCsv, MissingFile) {
+TEST(IoTraceCsvReader, MissingFile) {
   try {
     (void)read_trace_csv("/nonexistent/trace.csv");
     FAIL() << "no error";
@@ -148,4 +149,4 @@ TEST(StlTraceCsv, MissingFile) {
 }
 
 }  // namespace
-}  // namespace cbfstl::stl
+}  // namespace cbfstl::io

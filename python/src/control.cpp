@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "cbfstl/cbf/spec_barrier.hpp"
 #include "cbfstl/cbf/stl_barrier.hpp"
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/io/settings_visitor_json.hpp"
 #include "cbfstl/model/omni3.hpp"
 #include "cbfstl/model/single_integrator.hpp"
+#include "cbfstl/sim/spec_barrier.hpp"
 #include "common.hpp"
 #include "python_types.hpp"
 

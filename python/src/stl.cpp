@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "cbfstl/cbf/spec_barrier.hpp"
 #include "cbfstl/io/settings_visitor_json.hpp"
+#include "cbfstl/sim/spec_barrier.hpp"
 #include "cbfstl/stl/barrier.hpp"
 #include "cbfstl/stl/monitor.hpp"
 #include "cbfstl/stl/online_monitor.hpp"
@@ -248,7 +248,7 @@ class PyBarrier final : public BarrierProviderHandle {
  private:
   std::shared_ptr<PySpecification> spec_;
   stl::SpecificationBarrier barrier_;
-  cbf::SpecBarrier provider_;
+  sim::SpecBarrier provider_;
 };
 
 class PyReachGoal final : public BarrierProviderHandle {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cbfstl/cbf/spec_barrier.hpp"
 #include "cbfstl/control/controller.hpp"
+#include "cbfstl/sim/spec_barrier.hpp"
 
 namespace cbfstl::stl::testing {
 
@@ -15,7 +15,7 @@ constexpr double kSlackTolerance = 1e-9;
 ClosedLoopRun run_closed_loop(const model::RobotModel& model, const Specification& spec,
                               const ClosedLoopOptions& options) {
   SpecificationBarrier barrier(spec, options.barrier);
-  cbf::SpecBarrier provider(barrier);
+  sim::SpecBarrier provider(barrier);
   control::ControllerSettings settings;
   settings.max_speed = options.barrier.max_speed;
   settings.enable_fov = false;

@@ -6,9 +6,9 @@
 #include <array>
 
 #include "allocation_counter.hpp"
-#include "cbfstl/cbf/spec_barrier.hpp"
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/model/single_integrator.hpp"
+#include "cbfstl/sim/spec_barrier.hpp"
 #include "cbfstl/stl/barrier.hpp"
 #include "cbfstl/stl/parser.hpp"
 #include "cbfstl/stl/vocabulary.hpp"
@@ -35,7 +35,7 @@ TEST(SafetyTasksNoAlloc, StepsWithHardSafetyRowsDoNotAllocate) {
       "and always (dist(robot, C) > 0.5)",
       places));
   ASSERT_EQ(barrier.hard_tasks().size(), 2u);
-  cbf::SpecBarrier provider(barrier);
+  sim::SpecBarrier provider(barrier);
   const model::SingleIntegrator robot;
   ControllerSettings settings;
   settings.enable_fov = false;

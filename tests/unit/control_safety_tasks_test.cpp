@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <string>
 
-#include "cbfstl/cbf/spec_barrier.hpp"
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/model/single_integrator.hpp"
+#include "cbfstl/sim/spec_barrier.hpp"
 #include "cbfstl/stl/barrier.hpp"
 #include "cbfstl/stl/parser.hpp"
 #include "cbfstl/stl/vocabulary.hpp"
@@ -99,7 +99,7 @@ struct LoopRun {
 // The single integrator at 50 Hz pulled by the reach task of `text` from the origin.
 LoopRun run(const std::string& text, stl::HardSafety rule, double duration) {
   stl::SpecificationBarrier barrier = compile(text, rule);
-  cbf::SpecBarrier provider(barrier);
+  sim::SpecBarrier provider(barrier);
   const model::SingleIntegrator robot;
   ControllerSettings settings;
   settings.enable_fov = false;

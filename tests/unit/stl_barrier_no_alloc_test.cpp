@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "cbfstl/cbf/spec_barrier.hpp"
+#include "cbfstl/sim/spec_barrier.hpp"
 #include "cbfstl/stl/barrier.hpp"
 #include "support/stl_barrier_fixtures.hpp"
 
@@ -26,7 +26,7 @@ TEST(StlBarrierNoAlloc, UpdateAndEvaluateDoNotAllocate) {
       "eventually[0,12] (dist(robot, A) < 0.3) and eventually[15,30] (dist(robot, B) < 0.3) "
       "and always[0,30] (dist(robot, user) < 2.5 and in(robot, Corridor) > -5) "
       "and (robot.x < 9) until[0,40] (dist(robot, C) < 0.3)"));
-  cbf::SpecBarrier adapter(b);
+  sim::SpecBarrier adapter(b);
   cbf::User user{Eigen::Vector2d(-1.0, 0.0), Eigen::Vector2d(0.2, 0.0)};
   BarrierValue v;
   cbf::BarrierSample sample;

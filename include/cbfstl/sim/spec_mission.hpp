@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "cbfstl/cbf/spec_barrier.hpp"
 #include "cbfstl/sim/mission.hpp"
+#include "cbfstl/sim/spec_barrier.hpp"
 #include "cbfstl/stl/barrier.hpp"
 
 namespace cbfstl::sim {
@@ -38,7 +38,7 @@ class SpecMission final : public Mission {
 
  private:
   stl::SpecificationBarrier barrier_;
-  cbf::SpecBarrier provider_;
+  SpecBarrier provider_;
   std::vector<std::string> names_;
 };
 

@@ -2,16 +2,18 @@
 /// \file
 /// The adapter between a compiled specification (stl::SpecificationBarrier, plain types)
 /// and the controller's STL row (cbf::BarrierProvider). The specification clock is
-/// t - t0 with t0 set by start() (the user's detection in a scenario).
+/// t - t0 with t0 set by start() (the user's detection in a scenario). It lives above cbf
+/// and control, which know nothing of the specification language, so that the control core
+/// links without the STL parser and compiler.
 
 #include <limits>
 
 #include "cbfstl/cbf/stl_barrier.hpp"
 #include "cbfstl/stl/barrier.hpp"
 
-namespace cbfstl::cbf {
+namespace cbfstl::sim {
 
-class SpecBarrier final : public BarrierProvider {
+class SpecBarrier final : public cbf::BarrierProvider {
  public:
   /// `barrier` is not owned and must outlive the adapter. The clock starts at t0 = 0.
   explicit SpecBarrier(stl::SpecificationBarrier& barrier) noexcept : barrier_(&barrier) {}
@@ -28,15 +30,15 @@ class SpecBarrier final : public BarrierProvider {
   /// writes B, dB/dx and dB/dt = partial dB/dt + dB/dp_user v_user. Returns false before
   /// start(), when no task is active, or when the specification refers to the user and none
   /// is perceived. Never throws, never allocates.
-  bool evaluate(const TermInput& input, BarrierSample& out) noexcept override;
+  bool evaluate(const cbf::TermInput& input, cbf::BarrierSample& out) noexcept override;
   /// The hard tasks' barriers b_i (stl::SpecificationBarrier::evaluate_task), the first
   /// out.size() of them, written also when the user is not perceived (they do not read it).
-  int hard_rows(const TermInput& input, std::span<BarrierSample> out,
+  int hard_rows(const cbf::TermInput& input, std::span<cbf::BarrierSample> out,
                 std::span<int> tasks) noexcept override;
 
   /// The plain input at a controller time and state (user left at zero when absent).
   [[nodiscard]] stl::BarrierInput to_input(double t, const model::State& x,
-                                           const User* user) const noexcept;
+                                           const cbf::User* user) const noexcept;
 
   [[nodiscard]] stl::SpecificationBarrier& barrier() noexcept { return *barrier_; }
 
@@ -55,4 +57,4 @@ class SpecBarrier final : public BarrierProvider {
   void update_once(const stl::BarrierInput& in, double t) noexcept;
 };
 
-}  // namespace cbfstl::cbf
+}  // namespace cbfstl::sim

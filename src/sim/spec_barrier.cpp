@@ -1,9 +1,9 @@
-#include "cbfstl/cbf/spec_barrier.hpp"
+#include "cbfstl/sim/spec_barrier.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace cbfstl::cbf {
+namespace cbfstl::sim {
 
 void SpecBarrier::start(double t0) noexcept {
   barrier_->reset();
@@ -21,7 +21,7 @@ void SpecBarrier::stop() noexcept {
 }
 
 stl::BarrierInput SpecBarrier::to_input(double t, const model::State& x,
-                                        const User* user) const noexcept {
+                                        const cbf::User* user) const noexcept {
   stl::BarrierInput in;
   in.t = t - t0_;
   in.robot = x;
@@ -40,7 +40,7 @@ void SpecBarrier::update_once(const stl::BarrierInput& in, double t) noexcept {
   }
 }
 
-bool SpecBarrier::evaluate(const TermInput& input, BarrierSample& out) noexcept {
+bool SpecBarrier::evaluate(const cbf::TermInput& input, cbf::BarrierSample& out) noexcept {
   if (!started_ || input.t < t0_) return false;
   if (input.user == nullptr && barrier_->uses_user()) return false;
   const stl::BarrierInput in = to_input(input.t, input.x, input.user);
@@ -54,7 +54,7 @@ bool SpecBarrier::evaluate(const TermInput& input, BarrierSample& out) noexcept 
   return true;
 }
 
-int SpecBarrier::hard_rows(const TermInput& input, std::span<BarrierSample> out,
+int SpecBarrier::hard_rows(const cbf::TermInput& input, std::span<cbf::BarrierSample> out,
                            std::span<int> tasks) noexcept {
   if (!started_ || input.t < t0_) return 0;
   // Hard tasks read the robot's position only, so their rows are written without the user
@@ -69,7 +69,7 @@ int SpecBarrier::hard_rows(const TermInput& input, std::span<BarrierSample> out,
     stl::BarrierValue value;
     const int task = hard[static_cast<std::size_t>(k)];
     if (!barrier_->evaluate_task(task, in, value)) continue;
-    BarrierSample& sample = out[static_cast<std::size_t>(written)];
+    cbf::BarrierSample& sample = out[static_cast<std::size_t>(written)];
     sample.h = value.value;
     sample.dh_dx = value.d_dx;
     sample.dh_dt = value.d_dt;
@@ -78,4 +78,4 @@ int SpecBarrier::hard_rows(const TermInput& input, std::span<BarrierSample> out,
   return written;
 }
 
-}  // namespace cbfstl::cbf
+}  // namespace cbfstl::sim

@@ -7,12 +7,25 @@ if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   set(CBFSTL_TOP_LEVEL ON)
 endif()
 
-option(CBFSTL_BUILD_TESTS "Build the test suite" ${CBFSTL_TOP_LEVEL})
-option(CBFSTL_BUILD_APPS "Build the cbfstl command-line tool" ${CBFSTL_TOP_LEVEL})
+# The control core (model, qp, cbf, control), the specification language (stl) and the
+# simulator (sim) need Eigen only and are always built. Each optional module names what it
+# adds; what builds on a module that is off is off too (cmake_dependent_option).
+include(CMakeDependentOption)
+option(CBFSTL_BUILD_IO "Build io: scenario files, traces, summaries (yaml-cpp, nlohmann_json)" ON)
+cmake_dependent_option(CBFSTL_BUILD_REPORT
+  "Build report: report.html (the npm packages in web/node_modules)" ON CBFSTL_BUILD_IO OFF)
+cmake_dependent_option(CBFSTL_BUILD_VIDEO "Build video: a run as a video (Cairo)" ON
+  CBFSTL_BUILD_IO OFF)
+cmake_dependent_option(CBFSTL_BUILD_APPS "Build the cbfstl command-line tool (io, report)"
+  ${CBFSTL_TOP_LEVEL} "CBFSTL_BUILD_IO;CBFSTL_BUILD_REPORT" OFF)
+cmake_dependent_option(CBFSTL_BUILD_TESTS "Build the test suite (every module)" ${CBFSTL_TOP_LEVEL}
+  "CBFSTL_BUILD_IO;CBFSTL_BUILD_REPORT;CBFSTL_BUILD_VIDEO" OFF)
 option(CBFSTL_BUILD_EXAMPLES "Build the examples" ${CBFSTL_TOP_LEVEL})
-option(CBFSTL_BUILD_BENCH "Build the Google Benchmark suite" OFF)
-option(CBFSTL_BUILD_PYTHON "Build the Python package (python/) where Python 3 and pybind11 are found"
-       ${CBFSTL_TOP_LEVEL})
+cmake_dependent_option(CBFSTL_BUILD_BENCH "Build the Google Benchmark suite" OFF CBFSTL_BUILD_IO
+  OFF)
+cmake_dependent_option(CBFSTL_BUILD_PYTHON
+  "Build the Python package (python/, io) where Python 3 and pybind11 are found"
+  ${CBFSTL_TOP_LEVEL} CBFSTL_BUILD_IO OFF)
 option(CBFSTL_WERROR "Treat warnings of cbfstl's own targets as errors" OFF)
 set(CBFSTL_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address;undefined")
 
@@ -34,22 +47,29 @@ if(CBFSTL_SANITIZE)
 endif()
 
 # The library, one static library per module; dependencies point one way:
-# model, qp, stl (leaves) <- cbf <- control <- sim <- io <- report, video <- apps.
+# model, qp <- cbf <- control; stl; control, stl <- sim <- io <- report, video <- apps.
 # A plain variable, not a cache entry: a cached list would keep an existing build directory
 # on the modules it was first configured with.
-set(CBFSTL_MODULES model qp stl cbf control sim io report video)
-foreach(module IN LISTS CBFSTL_MODULES)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
-    add_subdirectory(src/${module})
+set(CBFSTL_MODULES model qp stl cbf control sim)
+foreach(module io report video)
+  string(TOUPPER ${module} option)
+  if(CBFSTL_BUILD_${option})
+    list(APPEND CBFSTL_MODULES ${module})
   endif()
 endforeach()
+foreach(module IN LISTS CBFSTL_MODULES)
+  add_subdirectory(src/${module})
+endforeach()
 
-# Umbrella target: cbfstl::cbfstl links every module that is built.
+# Umbrella target: cbfstl::cbfstl is what include/cbfstl/cbfstl.hpp declares, the control core,
+# the specification language and its barrier (sim::SpecBarrier); it needs Eigen only. io,
+# report and video are linked by name.
 add_library(cbfstl INTERFACE)
 add_library(cbfstl::cbfstl ALIAS cbfstl)
-get_property(_cbfstl_built GLOBAL PROPERTY CBFSTL_MODULE_TARGETS)
-target_link_libraries(cbfstl INTERFACE ${_cbfstl_built})
+target_link_libraries(cbfstl INTERFACE cbfstl::control cbfstl::stl cbfstl::sim)
 set_target_properties(cbfstl PROPERTIES EXPORT_NAME cbfstl)
+# Every module that is built, for the tests and benchmarks.
+get_property(CBFSTL_MODULE_TARGETS GLOBAL PROPERTY CBFSTL_MODULE_TARGETS)
 
 if(CBFSTL_BUILD_TESTS)
   enable_testing()

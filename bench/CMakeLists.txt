@@ -12,7 +12,8 @@ foreach(source IN LISTS _benches)
   add_executable(bench_${name} ${source})
   target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src
                                                    ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(bench_${name} PRIVATE cbfstl::cbfstl benchmark::benchmark cbfstl_warnings)
+  target_link_libraries(bench_${name} PRIVATE ${CBFSTL_MODULE_TARGETS} benchmark::benchmark
+                                              cbfstl_warnings)
   target_compile_definitions(bench_${name} PRIVATE CBFSTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 

@@ -9,7 +9,7 @@ set(CBFSTL_TEST_GLOB "*" CACHE STRING "Test files to build, as a glob on the fil
 add_library(cbfstl_test_support INTERFACE)
 target_include_directories(cbfstl_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
                                                          ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(cbfstl_test_support INTERFACE cbfstl::cbfstl GTest::gtest GTest::gmock)
+target_link_libraries(cbfstl_test_support INTERFACE ${CBFSTL_MODULE_TARGETS} GTest::gtest GTest::gmock)
 target_compile_definitions(cbfstl_test_support INTERFACE
   CBFSTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CBFSTL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

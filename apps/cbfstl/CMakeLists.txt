@@ -27,12 +27,16 @@ target_compile_definitions(cbfstl_cli PRIVATE CBFSTL_VERSION="${PROJECT_VERSION}
 install(TARGETS cbfstl_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The video plugin (video_plugin.hpp): beside the tool in the build tree, in LIBDIR/cbfstl
-# when installed; the tool finds it in either place.
+# when installed; the tool finds it in either place. Built with the video module
+# (CBFSTL_BUILD_VIDEO); a tool without its plugin says so for --video.
+if(NOT TARGET cbfstl::video)
+  return()
+endif()
 add_library(cbfstl_video_plugin MODULE video_plugin.cpp)
 target_include_directories(cbfstl_video_plugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(cbfstl_video_plugin PROPERTIES OUTPUT_NAME cbfstl-video PREFIX ""
                       SUFFIX ".so" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(cbfstl_video_plugin PRIVATE cbfstl::video fmt::fmt cbfstl_warnings)
 # Not a dependency of cbfstl_cli: the main job (`make run`, build preset `cli`) builds the tool
-# without it; the full build makes both, and a tool without its plugin says so for --video.
+# without it; the full build makes both.
 install(TARGETS cbfstl_video_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/cbfstl)

@@ -6,7 +6,8 @@ if(NOT EXISTS ${_uplot}/uPlot.iife.min.js OR NOT EXISTS ${_uplot}/uPlot.min.css)
   message(FATAL_ERROR
     "report: ${_web}/node_modules is missing or incomplete (the report's charting library, "
     "uPlot, comes from npm, pinned by web/package-lock.json). Run scripts/install-deps.sh "
-    "(it runs `npm ci --prefix web`), then configure again.")
+    "(it runs `npm ci --prefix web`), then configure again; or configure with "
+    "-DCBFSTL_BUILD_REPORT=OFF to build without the report (and the CLI, which writes it).")
 endif()
 
 # Order matters: each script uses only what the ones before it define.

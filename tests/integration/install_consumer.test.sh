@@ -20,7 +20,7 @@ cmake -S "$source/tests/consumer" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=R
 cmake --build "$work/build" >/dev/null
 output=$("$work/build/consumer")
 echo "$output"
-[ "$output" = "cbfstl 0.1.0: solved" ]
+[ "$output" = "cbfstl 0.1.0: solved, 2 samples" ]
 
 # The installed tool finds its video plugin in the installed library directory.
 code=0

@@ -20,7 +20,8 @@ cmake_dependent_option(CBFSTL_BUILD_APPS "Build the cbfstl command-line tool (io
   ${CBFSTL_TOP_LEVEL} "CBFSTL_BUILD_IO;CBFSTL_BUILD_REPORT" OFF)
 cmake_dependent_option(CBFSTL_BUILD_TESTS "Build the test suite (every module)" ${CBFSTL_TOP_LEVEL}
   "CBFSTL_BUILD_IO;CBFSTL_BUILD_REPORT;CBFSTL_BUILD_VIDEO" OFF)
-option(CBFSTL_BUILD_EXAMPLES "Build the examples" ${CBFSTL_TOP_LEVEL})
+option(CBFSTL_BUILD_EXAMPLES "Build the examples (examples/, a find_package project) here"
+       ${CBFSTL_TOP_LEVEL})
 cmake_dependent_option(CBFSTL_BUILD_BENCH "Build the Google Benchmark suite" OFF CBFSTL_BUILD_IO
   OFF)
 cmake_dependent_option(CBFSTL_BUILD_PYTHON
@@ -80,7 +81,13 @@ if(CBFSTL_BUILD_APPS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/cbfstl/CMakeLis
 endif()
 
 if(CBFSTL_BUILD_EXAMPLES)
+  include(CbfstlInTreePackage)  # find_package(cbfstl) inside this build finds these targets
   add_subdirectory(examples)
+  # Built here, they get the warnings of cbfstl's own targets (a copy elsewhere has its own).
+  get_property(_example_targets DIRECTORY examples PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS _example_targets)
+    target_link_libraries(${target} PRIVATE cbfstl_warnings)
+  endforeach()
 endif()
 
 if(CBFSTL_BUILD_TESTS)

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The control core builds and installs alone (issue 15, item 1): the project configured with
-# every optional module off (io, report, video, and the tool, tests, Python that need them),
-# with the packages only those modules use made unfindable, builds and installs; a consumer of
-# `find_package(cbfstl COMPONENTS control)` builds against that install with the same packages
-# unfindable, links no STL code, and runs.
+# The control core builds and installs alone (issue 15, items 1 and 16): the project configured
+# with every optional module off (io, report, video, and the tool, tests, Python that need
+# them), with the packages only those modules use made unfindable, builds and installs; a
+# consumer of `find_package(cbfstl COMPONENTS control)` and the examples (examples/, which need
+# control, stl and sim) build against that install with the same packages unfindable, link no
+# STL code into the control consumer, and run.
 # Arguments: BUILD_DIR SOURCE_DIR (the build whose compiler, flags and ccache it reuses).
 set -euo pipefail
 build=$1
@@ -62,5 +63,11 @@ case "$link" in *libcbfstl_stl.a* | *libcbfstl_sim.a*) fail "cbfstl::control lin
 output=$("$work/control/control_consumer") || fail "control_consumer: $output"
 echo "$output"
 [ "$output" = "cbfstl 0.1.0 control: solved" ] || fail "unexpected output: $output"
-echo "control consumer built against the core install"
 
+consumer examples "$source/examples"
+ctest --test-dir "$work/examples" --output-on-failure >"$work/examples-run.txt" 2>&1 ||
+  { cat "$work/examples-run.txt"; fail "the examples built against the core install"; }
+count=$(ls "$source"/examples/[0-9][0-9]_*.cpp | wc -l)
+grep -q "100% tests passed, 0 tests failed out of $count" "$work/examples-run.txt" ||
+  { cat "$work/examples-run.txt"; fail "not all $count examples ran"; }
+echo "control consumer and $count examples built against the core install"

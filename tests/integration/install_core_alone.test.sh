@@ -57,6 +57,16 @@ consumer() {  # consumer NAME SOURCE_DIR: configure and build a project against 
 }
 
 consumer control "$source/tests/consumer_control"
+# A component that is not installed is an error of find_package, not of the link.
+mkdir -p "$work/wants-io"
+printf '%s\n' 'cmake_minimum_required(VERSION 3.25)' 'project(wants_io LANGUAGES NONE)' \
+  'find_package(cbfstl 0.1 REQUIRED COMPONENTS control io)' >"$work/wants-io/CMakeLists.txt"
+if cmake -S "$work/wants-io" -B "$work/wants-io/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  >"$work/wants-io.txt" 2>&1; then
+  fail "find_package(cbfstl COMPONENTS io) succeeded against an install without io"
+fi
+grep -q "component(s) io not installed here" "$work/wants-io.txt" ||
+  { cat "$work/wants-io.txt"; fail "the error does not name the missing component"; }
 link=$(ninja -C "$work/control" -t commands control_consumer | tail -1)
 case "$link" in *libcbfstl_control.a*) ;; *) fail "the consumer does not link cbfstl::control: $link" ;; esac
 case "$link" in *libcbfstl_stl.a* | *libcbfstl_sim.a*) fail "cbfstl::control links stl or sim: $link" ;; esac

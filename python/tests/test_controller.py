@@ -35,7 +35,7 @@ def test_omni3_kinematics_round_trip():
     "kwargs, message",
     [
         ({"max_sped": 1.0}, "controller.max_sped: unknown key (did you mean 'max_speed'?)"),
-        ({"max_speed": -1}, "controller.max_speed = -1: must be a finite number > 0"),
+        ({"max_speed": -1}, "controller.max_speed = -1: must be > 0"),
         ({"max_speed": "fast"}, "controller.max_speed = fast: expected a number"),
         ({"enable_fov": 1}, "controller.enable_fov = 1: expected true or false"),
         ({"people": {"max_people": 2.5}}, "controller.people.max_people = 2.5: expected an integer"),

@@ -4,12 +4,12 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "model/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::cbf {
 namespace {
 
-using model::internal::format_number;
+using cbfstl::internal::format_value;
 
 Eigen::Matrix2d rotation(double angle) noexcept {
   const double c = std::cos(angle);
@@ -33,20 +33,14 @@ void write_row(double h, const Eigen::RowVector2d& dh_dq, const Eigen::Vector2d&
 }  // namespace
 
 void FieldOfViewSettings::validate() const {
-  if (!(std::isfinite(width) && width > 0.0 && width < std::numbers::pi)) {
-    throw Error("fov.width = " + format_number(width) + ": must be in (0, pi)");
-  }
-  if (!std::isfinite(bearing)) {
-    throw Error("fov.bearing = " + format_number(bearing) + ": must be finite");
-  }
+  const cbfstl::internal::SettingCheck check("fov");
+  check.require(std::isfinite(width) && width > 0.0 && width < std::numbers::pi, "width", width,
+                "must be in (0, pi)");
+  check.finite("bearing", bearing);
   if (!distance_band) return;
-  if (!(std::isfinite(min_distance) && min_distance > 0.0)) {
-    throw Error("fov.min_distance = " + format_number(min_distance) + ": must be > 0");
-  }
-  if (!(std::isfinite(max_distance) && max_distance > min_distance)) {
-    throw Error("fov.max_distance = " + format_number(max_distance) +
-                ": must be > fov.min_distance = " + format_number(min_distance));
-  }
+  check.positive("min_distance", min_distance);
+  check.require(std::isfinite(max_distance) && max_distance > min_distance, "max_distance",
+                max_distance, "must be > fov.min_distance = " + format_value(min_distance));
 }
 
 FieldOfViewTerm::FieldOfViewTerm(const FieldOfViewSettings& settings) : settings_(settings) {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "model/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::cbf {
 namespace {
@@ -29,9 +29,7 @@ void write_person(const Eigen::Vector2d& p, const Eigen::Vector2d& position,
 }  // namespace
 
 void FoldedSafetySettings::validate() const {
-  if (!(std::isfinite(eta) && eta > 0.0)) {
-    throw Error("folded.eta = " + model::internal::format_number(eta) + ": must be > 0");
-  }
+  cbfstl::internal::SettingCheck("folded").positive("eta", eta);
   obstacles.validate();
   people.validate();
 }

@@ -7,20 +7,18 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "model/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::cbf {
 namespace {
 
-using model::internal::format_number;
+using cbfstl::internal::format_number;
+using cbfstl::internal::format_point;
+using cbfstl::internal::SettingCheck;
 
 // Consecutive edges whose cross product is below this fraction of the product of their lengths
 // count as collinear (the polygon is then not strictly convex).
 constexpr double kCollinearTolerance = 1e-12;
-
-std::string format_point(const Eigen::Vector2d& p) {
-  return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")";
-}
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) noexcept {
   return a.x() * b.y() - a.y() * b.x();
@@ -40,25 +38,18 @@ Eigen::Vector2d outward_normal(const Eigen::Vector2d& a, const Eigen::Vector2d& 
 }
 
 void validate_disc(const Disc& disc, std::size_t index) {
-  const std::string name = "discs[" + std::to_string(index) + "]";
-  if (!disc.center.allFinite()) {
-    throw Error(name + ".center = " + format_point(disc.center) + ": must be finite");
-  }
-  if (!(std::isfinite(disc.radius) && disc.radius > 0.0)) {
-    throw Error(name + ".radius = " + format_number(disc.radius) + ": must be > 0");
-  }
+  const SettingCheck check("discs[" + std::to_string(index) + "]");
+  check.require(disc.center.allFinite(), "center", disc.center, "must be finite");
+  check.positive("radius", disc.radius);
 }
 
 void validate_segment(const Segment& segment, std::size_t index) {
   const std::string name = "segments[" + std::to_string(index) + "]";
-  if (!segment.a.allFinite()) {
-    throw Error(name + ".a = " + format_point(segment.a) + ": must be finite");
-  }
-  if (!segment.b.allFinite()) {
-    throw Error(name + ".b = " + format_point(segment.b) + ": must be finite");
-  }
+  const SettingCheck check(name);
+  check.require(segment.a.allFinite(), "a", segment.a, "must be finite");
+  check.require(segment.b.allFinite(), "b", segment.b, "must be finite");
   if (segment.a == segment.b) {
-    throw Error(name + ": a = b = " + format_point(segment.a) + ": must differ");
+    throw SettingError(name, "", "a = b = " + format_point(segment.a) + ": must differ");
   }
 }
 
@@ -67,21 +58,18 @@ ConvexPolygon normalized_polygon(ConvexPolygon polygon, std::size_t index) {
   const std::string name = "polygons[" + std::to_string(index) + "]";
   auto& v = polygon.vertices;
   const std::size_t n = v.size();
-  if (n < 3) {
-    throw Error(name + ": " + std::to_string(n) + " vertices: needs >= 3");
-  }
+  if (n < 3) throw SettingError(name, "", std::to_string(n) + " vertices: needs >= 3");
+  const SettingCheck check(name);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!v[i].allFinite()) {
-      throw Error(name + ".vertices[" + std::to_string(i) + "] = " + format_point(v[i]) +
-                  ": must be finite");
-    }
+    check.require(v[i].allFinite(), "vertices[" + std::to_string(i) + "]", v[i], "must be finite");
   }
   // Strictly convex and simple: every turn has the same sign and the turns add up to one full
   // revolution (a star polygon turns the same way but winds more than once).
   for (std::size_t i = 0; i < n; ++i) {
     if (v[i] == v[(i + 1) % n]) {
-      throw Error(name + ": not convex (vertices " + std::to_string(i) + " and " +
-                  std::to_string((i + 1) % n) + " coincide)");
+      throw SettingError(name, "",
+                         "not convex (vertices " + std::to_string(i) + " and " +
+                             std::to_string((i + 1) % n) + " coincide)");
     }
   }
   double turning = 0.0;
@@ -91,21 +79,24 @@ ConvexPolygon normalized_polygon(ConvexPolygon polygon, std::size_t index) {
     const Eigen::Vector2d e2 = v[(i + 2) % n] - v[(i + 1) % n];
     const double c = cross(e1, e2);
     if (std::abs(c) <= kCollinearTolerance * e1.norm() * e2.norm()) {
-      throw Error(name + ": not convex (vertices " + std::to_string(i) + ", " +
-                  std::to_string((i + 1) % n) + ", " + std::to_string((i + 2) % n) +
-                  " are collinear)");
+      throw SettingError(name, "",
+                         "not convex (vertices " + std::to_string(i) + ", " +
+                             std::to_string((i + 1) % n) + ", " + std::to_string((i + 2) % n) +
+                             " are collinear)");
     }
     if (orientation == 0.0) orientation = c;
     if ((c > 0.0) != (orientation > 0.0)) {
-      throw Error(name + ": not convex (turns the other way at vertex " +
-                  std::to_string((i + 1) % n) + ")");
+      throw SettingError(
+          name, "",
+          "not convex (turns the other way at vertex " + std::to_string((i + 1) % n) + ")");
     }
     turning += std::atan2(c, e1.dot(e2));
   }
   if (std::abs(turning) > 3.0 * std::numbers::pi) {
-    throw Error(name + ": not convex (self-intersecting, winds " +
-                format_number(std::round(std::abs(turning) / (2.0 * std::numbers::pi))) +
-                " times)");
+    throw SettingError(name, "",
+                       "not convex (self-intersecting, winds " +
+                           format_number(std::round(std::abs(turning) / (2.0 * std::numbers::pi))) +
+                           " times)");
   }
   if (orientation < 0.0) std::reverse(v.begin(), v.end());
   return polygon;
@@ -174,12 +165,9 @@ DistanceSample signed_distance(const Eigen::Vector2d& p, const ConvexPolygon& po
 }
 
 void ObstacleTermSettings::validate() const {
-  if (!(std::isfinite(robot_radius) && robot_radius > 0.0)) {
-    throw Error("obstacles.robot_radius = " + format_number(robot_radius) + ": must be > 0");
-  }
-  if (!(std::isfinite(safety_margin) && safety_margin >= 0.0)) {
-    throw Error("obstacles.safety_margin = " + format_number(safety_margin) + ": must be >= 0");
-  }
+  const SettingCheck check("obstacles");
+  check.positive("robot_radius", robot_radius);
+  check.non_negative("safety_margin", safety_margin);
 }
 
 ObstacleTerm::ObstacleTerm(StaticObstacles obstacles, const ObstacleTermSettings& settings)

@@ -4,12 +4,10 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "model/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::cbf {
 namespace {
-
-using model::internal::format_number;
 
 void write_person(const Eigen::Vector2d& p, const Eigen::Vector2d& position,
                   const Eigen::Vector2d& velocity, double clearance, BarrierSample& s) noexcept {
@@ -22,18 +20,11 @@ void write_person(const Eigen::Vector2d& p, const Eigen::Vector2d& position,
 }  // namespace
 
 void PeopleTermSettings::validate() const {
-  if (!(std::isfinite(robot_radius) && robot_radius > 0.0)) {
-    throw Error("people.robot_radius = " + format_number(robot_radius) + ": must be > 0");
-  }
-  if (!(std::isfinite(safety_margin) && safety_margin >= 0.0)) {
-    throw Error("people.safety_margin = " + format_number(safety_margin) + ": must be >= 0");
-  }
-  if (max_people < 0) {
-    throw Error("people.max_people = " + std::to_string(max_people) + ": must be >= 0");
-  }
-  if (!(std::isfinite(user_radius) && user_radius > 0.0)) {
-    throw Error("people.user_radius = " + format_number(user_radius) + ": must be > 0");
-  }
+  const cbfstl::internal::SettingCheck check("people");
+  check.positive("robot_radius", robot_radius);
+  check.non_negative("safety_margin", safety_margin);
+  check.require(max_people >= 0, "max_people", max_people, "must be >= 0");
+  check.positive("user_radius", user_radius);
 }
 
 PeopleTerm::PeopleTerm(const PeopleTermSettings& settings) : settings_(settings) {

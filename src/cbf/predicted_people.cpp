@@ -6,12 +6,12 @@
 #include <limits>
 
 #include "cbfstl/error.hpp"
-#include "model/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::cbf {
 namespace {
 
-using model::internal::format_number;
+using cbfstl::internal::format_number;
 
 /// Nearer than this to the predicted path [m], the robot counts as on it.
 constexpr double kOnPath = 1e-9;
@@ -68,24 +68,14 @@ void ConstantVelocityPredictor::predict(const Person& person, double /*t*/, doub
 }
 
 void AnticipationSettings::validate() const {
-  if (!(std::isfinite(horizon) && horizon >= 0.0)) {
-    throw Error("anticipation.horizon = " + format_number(horizon) + ": must be >= 0");
-  }
-  if (!(std::isfinite(spread) && spread >= 0.0)) {
-    throw Error("anticipation.spread = " + format_number(spread) + ": must be >= 0");
-  }
-  if (!(std::isfinite(velocity_smoothing) && velocity_smoothing >= 0.0)) {
-    throw Error("anticipation.velocity_smoothing = " + format_number(velocity_smoothing) +
-                ": must be >= 0");
-  }
-  if (!(std::isfinite(step) && step > 0.0)) {
-    throw Error("anticipation.step = " + format_number(step) + ": must be > 0");
-  }
-  if (std::ceil(horizon / step - 1e-9) > kMaxPredictedPoints) {
-    throw Error("anticipation.step = " + format_number(step) + ": must be >= horizon / " +
-                std::to_string(kMaxPredictedPoints) + " = " +
-                format_number(horizon / kMaxPredictedPoints));
-  }
+  const cbfstl::internal::SettingCheck check("anticipation");
+  check.non_negative("horizon", horizon);
+  check.non_negative("spread", spread);
+  check.non_negative("velocity_smoothing", velocity_smoothing);
+  check.positive("step", step);
+  check.require(std::ceil(horizon / step - 1e-9) <= kMaxPredictedPoints, "step", step,
+                "must be >= horizon / " + std::to_string(kMaxPredictedPoints) + " = " +
+                    format_number(horizon / kMaxPredictedPoints));
 }
 
 PredictedPeopleTerm::PredictedPeopleTerm(const AnticipationSettings& settings,

@@ -4,34 +4,22 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "model/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::cbf {
 
-using model::internal::format_number;
+using cbfstl::internal::format_value;
 
 void ReachGoalBarrierSettings::validate() const {
-  if (!goal.allFinite()) {
-    throw Error("reach_goal.goal = (" + format_number(goal.x()) + ", " + format_number(goal.y()) +
-                "): must be finite");
-  }
-  if (!(std::isfinite(epsilon) && epsilon > 0.0)) {
-    throw Error("reach_goal.epsilon = " + format_number(epsilon) + ": must be > 0");
-  }
-  if (!std::isfinite(gamma0)) {
-    throw Error("reach_goal.gamma0 = " + format_number(gamma0) + ": must be finite");
-  }
-  if (!(gamma_inf > gamma0 && gamma_inf < epsilon)) {
-    throw Error("reach_goal.gamma_inf = " + format_number(gamma_inf) +
-                ": must be in (gamma0, epsilon) = (" + format_number(gamma0) + ", " +
-                format_number(epsilon) + ")");
-  }
-  if (!(std::isfinite(rate) && rate > 0.0)) {
-    throw Error("reach_goal.rate = " + format_number(rate) + ": must be > 0");
-  }
-  if (std::isnan(deadline)) {
-    throw Error("reach_goal.deadline = " + format_number(deadline) + ": must be a number");
-  }
+  const cbfstl::internal::SettingCheck check("reach_goal");
+  check.require(goal.allFinite(), "goal", goal, "must be finite");
+  check.positive("epsilon", epsilon);
+  check.finite("gamma0", gamma0);
+  check.require(gamma_inf > gamma0 && gamma_inf < epsilon, "gamma_inf", gamma_inf,
+                "must be in (gamma0, epsilon) = (" + format_value(gamma0) + ", " +
+                    format_value(epsilon) + ")");
+  check.positive("rate", rate);
+  check.require(!std::isnan(deadline), "deadline", deadline, "must be a number");
 }
 
 ReachGoalBarrier::ReachGoalBarrier(const ReachGoalBarrierSettings& settings) : settings_(settings) {

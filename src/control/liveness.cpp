@@ -6,8 +6,7 @@
 #include <numbers>
 #include <string>
 
-#include "cbfstl/error.hpp"
-#include "model/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::control {
 namespace {
@@ -18,13 +17,6 @@ constexpr double kProbeSpacing = 0.25;
 /// Under SideRule::kPrefer a direction on the preferred side counts as this much further
 /// along the progress: successive escapes keep going round the same way.
 constexpr double kSideBonus = 0.5;
-
-void require_positive(const char* field, double value) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw Error(std::string("controller.liveness.") + field + " = " +
-                model::internal::format_number(value) + ": must be a finite number > 0");
-  }
-}
 
 bool free_at(const cbf::TermInput& input, const Eigen::Vector2d& point,
              std::span<const cbf::BarrierTerm* const> blockers,
@@ -48,11 +40,12 @@ Eigen::Vector2d unit_or_x(const Eigen::Vector2d& v) noexcept {
 }  // namespace
 
 void LivenessSettings::validate() const {
-  require_positive("stop_speed", stop_speed);
-  require_positive("detect_time", detect_time);
-  require_positive("clear_distance", clear_distance);
-  require_positive("escape_speed", escape_speed);
-  require_positive("max_escape_time", max_escape_time);
+  const cbfstl::internal::SettingCheck check("controller.liveness");
+  check.positive("stop_speed", stop_speed);
+  check.positive("detect_time", detect_time);
+  check.positive("clear_distance", clear_distance);
+  check.positive("escape_speed", escape_speed);
+  check.positive("max_escape_time", max_escape_time);
 }
 
 int side_of(const Eigen::Vector2d& progress, const Eigen::Vector2d& direction) noexcept {

@@ -1,8 +1,6 @@
 #include "cbfstl/control/setting_warnings.hpp"
 
-#include <cstdio>
-
-#include "model/format.hpp"
+#include "common/number_format.hpp"
 
 namespace cbfstl::control {
 
@@ -11,11 +9,9 @@ std::vector<std::string> setting_warnings(const ControllerSettings& settings,
   std::vector<std::string> warnings;
   const double wheels = model::max_planar_speed(model);
   if (settings.max_speed > wheels) {
-    char reachable[32];
-    std::snprintf(reachable, sizeof(reachable), "%.3g", wheels);
     warnings.push_back(
-        "controller.max_speed = " + model::internal::format_number(settings.max_speed) +
-        ": above the " + reachable +
+        "controller.max_speed = " + cbfstl::internal::format_value(settings.max_speed) +
+        ": above the " + cbfstl::internal::format_number(wheels, 3) +
         " m/s the robot's wheel limits allow; the robot moves at most that fast "
         "and its margins and deadlines are sized for it");
   }

@@ -5,16 +5,10 @@
 #include <numbers>
 
 #include "cbfstl/error.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::io {
 namespace {
-
-std::string number(double value) {
-  std::string text = std::to_string(value);
-  while (text.size() > 1 && text.back() == '0') text.pop_back();
-  if (!text.empty() && text.back() == '.') text.pop_back();
-  return text;
-}
 
 // Nearest-rank percentile of sorted values, p in [0, 100].
 double percentile(const std::vector<double>& sorted, double p) {
@@ -32,25 +26,17 @@ double wrap_angle(double angle) {
 }  // namespace
 
 void GuidingLegSettings::validate(const std::string& prefix) const {
-  const auto fail = [&](const char* field, double value, const char* rule) {
-    throw Error(prefix + "." + field + " = " + number(value) + ": " + rule);
-  };
-  if (!(length > 0.0) || !std::isfinite(length)) fail("length", length, "must be > 0");
-  if (directions < 1) fail("directions", directions, "must be >= 1");
-  if (start_times < 1) fail("start_times", start_times, "must be >= 1");
-  if (!(start_offset > 0.0) || !std::isfinite(start_offset)) {
-    fail("start_offset", start_offset, "must be > 0");
-  }
-  if (!(extent_percentile >= 0.0 && extent_percentile < 50.0)) {
-    fail("extent_percentile", extent_percentile, "must be in [0, 50)");
-  }
-  if (!(reach_tolerance > 0.0) || !std::isfinite(reach_tolerance)) {
-    fail("reach_tolerance", reach_tolerance, "must be > 0");
-  }
-  if (!(tail_time >= 0.0) || !std::isfinite(tail_time))
-    fail("tail_time", tail_time, "must be >= 0");
-  if (!(window_factor >= 1.0) || !std::isfinite(window_factor))
-    fail("window_factor", window_factor, "must be >= 1");
+  const cbfstl::internal::SettingCheck check(prefix);
+  check.positive("length", length);
+  check.require(directions >= 1, "directions", directions, "must be >= 1");
+  check.require(start_times >= 1, "start_times", start_times, "must be >= 1");
+  check.positive("start_offset", start_offset);
+  check.require(extent_percentile >= 0.0 && extent_percentile < 50.0, "extent_percentile",
+                extent_percentile, "must be in [0, 50)");
+  check.positive("reach_tolerance", reach_tolerance);
+  check.non_negative("tail_time", tail_time);
+  check.require(std::isfinite(window_factor) && window_factor >= 1.0, "window_factor",
+                window_factor, "must be >= 1");
 }
 
 SceneExtent scene_extent(std::span<const sim::TrackPedestrian> tracks, double percentile_low) {

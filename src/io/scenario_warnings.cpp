@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "common/number_format.hpp"
 #include "io/yaml_sections.hpp"
-#include "sim/format.hpp"
 
 namespace cbfstl::io::internal {
 namespace {
 
-using sim::internal::format_number;
-using sim::internal::format_point;
+using cbfstl::internal::format_number;
+using cbfstl::internal::format_point;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 

@@ -8,6 +8,7 @@
 #include "cbfstl/stl/barrier.hpp"
 #include "cbfstl/stl/parser.hpp"
 #include "cbfstl/stl/preflight.hpp"
+#include "common/number_format.hpp"
 #include "io/suite_tree.hpp"
 #include "io/yaml_sections.hpp"
 #include "io/yaml_writer.hpp"
@@ -20,11 +21,8 @@ constexpr double kWindowGrowth = 1.1;
 /// ... at most this many times (1.1^60 ~ 300 times the straight-line time).
 constexpr int kMaxWindowSteps = 60;
 
-std::string number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return {buffer, result.ptr};
-}
+// Exact: the numbers become YAML and specification text that must read back the same.
+std::string number(double value) { return cbfstl::internal::format_exact(value); }
 
 bool is_id_text(const std::string& text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {

@@ -7,6 +7,7 @@
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/atomic_file.hpp"
 #include "cbfstl/stl/monitor.hpp"
+#include "common/number_format.hpp"
 #include "io/json_text.hpp"
 #include "io/task_entries.hpp"
 
@@ -57,11 +58,7 @@ int name_index(const std::string& name, std::span<const std::string> task_names)
 
 // Short numbers for the terminal; JSON keeps full precision.
 std::string short_number(double x) {
-  if (std::isnan(x)) return "undefined";
-  char buffer[32];
-  const auto end =
-      std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 4).ptr;
-  return std::string(buffer, end);
+  return std::isnan(x) ? "undefined" : cbfstl::internal::format_number(x, 4);
 }
 
 // The words of `cbfstl monitor` for the same value (stl::satisfied is the rule).

@@ -8,14 +8,14 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
+#include "common/setting_check.hpp"
 #include "io/yaml_reader.hpp"
 #include "io/yaml_sections.hpp"
-#include "model/format.hpp"
 
 namespace cbfstl::io {
 namespace {
 
-using model::internal::format_number;
+using cbfstl::internal::format_number;
 
 struct Observation {
   double t = 0.0;
@@ -29,25 +29,20 @@ struct RawTrack {
   std::vector<Observation> samples;
 };
 
-void require(bool ok, const std::string& prefix, const char* field, double value,
-             const char* rule) {
-  if (!ok) throw Error(prefix + "." + field + " = " + format_number(value) + ": " + rule);
-}
-
 }  // namespace
 
 void TrackFileSettings::validate(const std::string& prefix) const {
-  require(std::isfinite(frame_period) && frame_period > 0.0, prefix, "frame_period", frame_period,
-          "must be a finite number > 0");
-  if (!offset.allFinite()) throw Error(prefix + ".offset: must be finite");
-  require(std::isfinite(rotation), prefix, "rotation", rotation, "must be finite");
-  require(!std::isnan(window_start) && window_start != std::numeric_limits<double>::infinity(),
-          prefix, "window_start", window_start, "must be a number < +inf");
-  require(window_end >= window_start, prefix, "window_end", window_end, "must be >= window_start");
-  require(std::isfinite(time_offset), prefix, "time_offset", time_offset, "must be finite");
-  require(max_people >= 0, prefix, "max_people", max_people, "must be >= 0 (0 = all)");
-  require(std::isfinite(radius) && radius > 0.0, prefix, "radius", radius,
-          "must be a finite number > 0");
+  const cbfstl::internal::SettingCheck check(prefix);
+  check.positive("frame_period", frame_period);
+  check.require(offset.allFinite(), "offset", offset, "must be finite");
+  check.finite("rotation", rotation);
+  check.require(
+      !std::isnan(window_start) && window_start != std::numeric_limits<double>::infinity(),
+      "window_start", window_start, "must be a number < +inf");
+  check.require(window_end >= window_start, "window_end", window_end, "must be >= window_start");
+  check.finite("time_offset", time_offset);
+  check.require(max_people >= 0, "max_people", max_people, "must be >= 0 (0 = all)");
+  check.positive("radius", radius);
 }
 
 std::vector<sim::TrackPedestrian> parse_tracks(std::string_view text, std::string_view name,

@@ -6,24 +6,17 @@
 #include <limits>
 #include <string>
 
-#include "cbfstl/error.hpp"
-#include "model/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::model {
 namespace {
 
-using internal::format_number;
+using cbfstl::internal::format_number;
 
 // The wheel layout is rejected when the geometry matrix (rows [-sin a_i, cos a_i, 1]) is this
 // badly conditioned: the symmetric 120-degree layout has sqrt(2), and beyond ~100 a wheel-speed
 // limit no longer bounds the twist in a usable way (tiny wheel errors become large twists).
 constexpr double kMaxGeometryConditionNumber = 100.0;
-
-void require_positive(const char* field, double value) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw Error(std::string("omni3.") + field + " = " + format_number(value) + ": must be > 0");
-  }
-}
 
 // Rows [-sin a_i, cos a_i, 1]: the wheel matrix W with the scales r_w and L removed, so its
 // conditioning depends on the mounting angles alone.
@@ -42,14 +35,12 @@ constexpr double kSeriesThreshold = 1e-2;
 }  // namespace
 
 void Omni3Settings::validate() const {
-  require_positive("wheel_radius", wheel_radius);
-  require_positive("wheel_distance", wheel_distance);
-  require_positive("max_wheel_speed", max_wheel_speed);
+  const cbfstl::internal::SettingCheck check("omni3");
+  check.positive("wheel_radius", wheel_radius);
+  check.positive("wheel_distance", wheel_distance);
+  check.positive("max_wheel_speed", max_wheel_speed);
   for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(mount_angles[i])) {
-      throw Error("omni3.mount_angles[" + std::to_string(i) +
-                  "] = " + format_number(mount_angles[i]) + ": must be finite");
-    }
+    check.finite("mount_angles[" + std::to_string(i) + "]", mount_angles[i]);
   }
   // Singular values of the geometry matrix are the square roots of the eigenvalues of M^T M.
   const Eigen::Matrix3d m = geometry_matrix(mount_angles);
@@ -59,11 +50,12 @@ void Omni3Settings::validate() const {
   const double condition = squared(0) > 0.0 ? std::sqrt(squared(2) / squared(0))
                                             : std::numeric_limits<double>::infinity();
   if (!(condition <= kMaxGeometryConditionNumber)) {
-    throw Error("omni3.mount_angles = [" + format_number(mount_angles[0]) + ", " +
-                format_number(mount_angles[1]) + ", " + format_number(mount_angles[2]) +
-                "]: wheels nearly parallel or coincident (condition number " +
-                format_number(condition) + " > " + format_number(kMaxGeometryConditionNumber) +
-                ")");
+    check.fail("mount_angles",
+               "[" + format_number(mount_angles[0]) + ", " + format_number(mount_angles[1]) + ", " +
+                   format_number(mount_angles[2]) + "]",
+               "wheels nearly parallel or coincident (condition number " +
+                   format_number(condition) + " > " + format_number(kMaxGeometryConditionNumber) +
+                   ")");
   }
 }
 

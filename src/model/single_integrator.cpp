@@ -3,26 +3,14 @@
 #include <cmath>
 #include <string>
 
-#include "cbfstl/error.hpp"
-#include "model/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::model {
-namespace {
-
-using internal::format_number;
-
-void require_positive(const char* field, double value) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw Error(std::string("single_integrator.") + field + " = " + format_number(value) +
-                ": must be > 0");
-  }
-}
-
-}  // namespace
 
 void SingleIntegratorSettings::validate() const {
-  require_positive("max_axis_speed", max_axis_speed);
-  require_positive("max_yaw_rate", max_yaw_rate);
+  const cbfstl::internal::SettingCheck check("single_integrator");
+  check.positive("max_axis_speed", max_axis_speed);
+  check.positive("max_yaw_rate", max_yaw_rate);
 }
 
 SingleIntegrator::SingleIntegrator(const SingleIntegratorSettings& settings) : settings_(settings) {

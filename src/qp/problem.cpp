@@ -5,21 +5,17 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::qp {
 
 void Capacity::validate() const {
-  if (num_variables < 1 || num_variables > kMaxVariables) {
-    throw Error("qp.capacity.num_variables = " + std::to_string(num_variables) +
-                ": must be in [1, " + std::to_string(kMaxVariables) + "]");
-  }
-  if (max_rows < 0) {
-    throw Error("qp.capacity.max_rows = " + std::to_string(max_rows) + ": must be >= 0");
-  }
-  if (max_cones < 0 || max_cones > kMaxCones) {
-    throw Error("qp.capacity.max_cones = " + std::to_string(max_cones) + ": must be in [0, " +
-                std::to_string(kMaxCones) + "]");
-  }
+  const cbfstl::internal::SettingCheck check("qp.capacity");
+  check.require(num_variables >= 1 && num_variables <= kMaxVariables, "num_variables",
+                num_variables, "must be in [1, " + std::to_string(kMaxVariables) + "]");
+  check.require(max_rows >= 0, "max_rows", max_rows, "must be >= 0");
+  check.require(max_cones >= 0 && max_cones <= kMaxCones, "max_cones", max_cones,
+                "must be in [0, " + std::to_string(kMaxCones) + "]");
 }
 
 namespace {

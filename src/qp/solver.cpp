@@ -35,6 +35,7 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
+#include "common/setting_check.hpp"
 #include "qp/cone_factor.hpp"
 #include "qp/cone_model.hpp"
 #include "qp/constraint_set.hpp"
@@ -45,14 +46,10 @@
 namespace cbfstl::qp {
 
 void SolverSettings::validate() const {
-  if (max_iterations < 1) {
-    throw Error("qp.settings.max_iterations = " + std::to_string(max_iterations) +
-                ": must be >= 1");
-  }
-  if (!(feasibility_tolerance > 0.0 && feasibility_tolerance <= 1e-3)) {
-    throw Error("qp.settings.feasibility_tolerance = " + std::to_string(feasibility_tolerance) +
-                ": must be in (0, 1e-3]");
-  }
+  const cbfstl::internal::SettingCheck check("qp.settings");
+  check.require(max_iterations >= 1, "max_iterations", max_iterations, "must be >= 1");
+  check.require(feasibility_tolerance > 0.0 && feasibility_tolerance <= 1e-3,
+                "feasibility_tolerance", feasibility_tolerance, "must be in (0, 1e-3]");
 }
 
 namespace {

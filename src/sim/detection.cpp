@@ -4,27 +4,16 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "sim/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::sim {
-namespace {
-
-using internal::format_number;
-
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) {
-    throw Error(std::string("detection.") + field + " = " + format_number(value) + ": " + rule);
-  }
-}
-
-}  // namespace
-
 void DetectionSettings::validate() const {
-  require(std::isfinite(range) && range > 0.0, "range", range, "must be > 0");
-  require(
+  const cbfstl::internal::SettingCheck check("detection");
+  check.positive("range", range);
+  check.require(
       std::isfinite(sector_width) && sector_width > 0.0 && sector_width <= 2.0 * std::numbers::pi,
       "sector_width", sector_width, "must be in (0, 2 pi]");
-  require(std::isfinite(sector_bearing), "sector_bearing", sector_bearing, "must be finite");
+  check.finite("sector_bearing", sector_bearing);
 }
 
 Detector::Detector(const DetectionSettings& settings) : settings_(settings) {

@@ -4,21 +4,9 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "sim/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::sim {
-namespace {
-
-using internal::format_number;
-
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) {
-    throw Error(std::string("follower.") + field + " = " + format_number(value) + ": " + rule);
-  }
-}
-
-}  // namespace
-
 double standard_normal(std::mt19937& rng) noexcept {
   // Uniforms in (0, 1): the raw 32-bit words shifted by half a step, so log() never sees 0.
   constexpr double kScale = 1.0 / 4294967296.0;
@@ -28,19 +16,15 @@ double standard_normal(std::mt19937& rng) noexcept {
 }
 
 void FollowerSettings::validate() const {
-  require(std::isfinite(preferred_distance) && preferred_distance >= 0.0, "preferred_distance",
-          preferred_distance, "must be >= 0");
-  require(std::isfinite(slot_bearing), "slot_bearing", slot_bearing, "must be finite");
-  require(std::isfinite(reaction_time) && reaction_time >= 0.0, "reaction_time", reaction_time,
-          "must be >= 0");
-  require(std::isfinite(max_speed) && max_speed > 0.0, "max_speed", max_speed, "must be > 0");
-  require(std::isfinite(gain) && gain > 0.0, "gain", gain, "must be > 0");
-  require(std::isfinite(velocity_noise) && velocity_noise >= 0.0, "velocity_noise", velocity_noise,
-          "must be >= 0");
-  require(std::isfinite(noise_correlation_time) && noise_correlation_time > 0.0,
-          "noise_correlation_time", noise_correlation_time, "must be > 0");
-  require(std::isfinite(heading_min_speed) && heading_min_speed >= 0.0, "heading_min_speed",
-          heading_min_speed, "must be >= 0");
+  const cbfstl::internal::SettingCheck check("follower");
+  check.non_negative("preferred_distance", preferred_distance);
+  check.finite("slot_bearing", slot_bearing);
+  check.non_negative("reaction_time", reaction_time);
+  check.positive("max_speed", max_speed);
+  check.positive("gain", gain);
+  check.non_negative("velocity_noise", velocity_noise);
+  check.positive("noise_correlation_time", noise_correlation_time);
+  check.non_negative("heading_min_speed", heading_min_speed);
 }
 
 Follower::Follower(const FollowerSettings& settings, const FollowerState& initial)

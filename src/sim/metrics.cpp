@@ -8,41 +8,26 @@
 #include "cbfstl/error.hpp"
 #include "cbfstl/sim/chatter.hpp"
 #include "cbfstl/sim/clearance.hpp"
-#include "sim/format.hpp"
+#include "common/setting_check.hpp"
 #include "sim/record_time.hpp"
 
 namespace cbfstl::sim {
-namespace {
-
-using internal::format_number;
-
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) {
-    throw Error(std::string("metrics.") + field + " = " + format_number(value) + ": " + rule);
-  }
-}
-
-}  // namespace
-
 void MetricsSettings::validate() const {
-  require(std::isfinite(robot_radius) && robot_radius > 0.0, "robot_radius", robot_radius,
-          "must be > 0");
-  require(std::isfinite(user_radius) && user_radius > 0.0, "user_radius", user_radius,
-          "must be > 0");
-  require(!std::isnan(view_from), "view_from", view_from, "must not be NaN");
-  require(view_to >= view_from, "view_to", view_to, "must be >= view_from");
-  require(view_min_distance >= 0.0, "view_min_distance", view_min_distance, "must be >= 0");
-  require(view_max_distance >= view_min_distance, "view_max_distance", view_max_distance,
-          "must be >= view_min_distance");
-  require(std::isfinite(standing_speed) && standing_speed > 0.0, "standing_speed", standing_speed,
-          "must be > 0");
-  require(std::isfinite(intimate_distance) && intimate_distance > 0.0, "intimate_distance",
-          intimate_distance, "must be > 0");
-  require(std::isfinite(personal_distance) && personal_distance >= intimate_distance,
-          "personal_distance", personal_distance, "must be >= intimate_distance");
+  const cbfstl::internal::SettingCheck check("metrics");
+  check.positive("robot_radius", robot_radius);
+  check.positive("user_radius", user_radius);
+  check.require(!std::isnan(view_from), "view_from", view_from, "must not be NaN");
+  check.require(view_to >= view_from, "view_to", view_to, "must be >= view_from");
+  check.require(view_min_distance >= 0.0, "view_min_distance", view_min_distance, "must be >= 0");
+  check.require(view_max_distance >= view_min_distance, "view_max_distance", view_max_distance,
+                "must be >= view_min_distance");
+  check.positive("standing_speed", standing_speed);
+  check.positive("intimate_distance", intimate_distance);
+  check.require(std::isfinite(personal_distance) && personal_distance >= intimate_distance,
+                "personal_distance", personal_distance, "must be >= intimate_distance");
   for (const int task : reach_tasks) {
-    require(task >= 0 && task < kMaxTraceTasks, "reach_tasks[]", task,
-            "must be a task name index, >= 0 and < kMaxTraceTasks");
+    check.require(task >= 0 && task < kMaxTraceTasks, "reach_tasks[]", task,
+                  "must be a task name index, >= 0 and < kMaxTraceTasks");
   }
 }
 

@@ -4,19 +4,13 @@
 #include <cmath>
 
 #include "cbfstl/error.hpp"
-#include "sim/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::sim {
 namespace {
 
-using internal::format_number;
-using internal::format_point;
-
-void require_radius(const std::string& prefix, double radius) {
-  if (!(std::isfinite(radius) && radius > 0.0)) {
-    throw Error(prefix + ".radius = " + format_number(radius) + ": must be > 0");
-  }
-}
+using cbfstl::internal::format_value;
+using cbfstl::internal::SettingCheck;
 
 PedestrianSample present(const Eigen::Vector2d& position, const Eigen::Vector2d& velocity,
                          double radius) noexcept {
@@ -26,26 +20,19 @@ PedestrianSample present(const Eigen::Vector2d& position, const Eigen::Vector2d&
 }  // namespace
 
 void ScriptedPedestrianSettings::validate(const std::string& prefix) const {
-  require_radius(prefix, radius);
-  if (waypoints.empty()) throw Error(prefix + ".waypoints: empty: needs >= 1");
+  const SettingCheck check(prefix);
+  check.positive("radius", radius);
+  if (waypoints.empty()) check.fail("waypoints", "", "empty: needs >= 1");
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    const std::string field = prefix + ".waypoints[" + std::to_string(i) + "]";
-    if (!waypoints[i].position.allFinite()) {
-      throw Error(field + ".position = " + format_point(waypoints[i].position) +
-                  ": must be finite");
-    }
+    const SettingCheck waypoint(check.path("waypoints[" + std::to_string(i) + "]"));
+    waypoint.require(waypoints[i].position.allFinite(), "position", waypoints[i].position,
+                     "must be finite");
     const bool has_leg = i + 1 < waypoints.size();
-    if (has_leg && !(std::isfinite(waypoints[i].speed) && waypoints[i].speed > 0.0)) {
-      throw Error(field + ".speed = " + format_number(waypoints[i].speed) + ": must be > 0");
-    }
+    if (has_leg) waypoint.positive("speed", waypoints[i].speed);
   }
-  if (!std::isfinite(start_time)) {
-    throw Error(prefix + ".start_time = " + format_number(start_time) + ": must be finite");
-  }
-  if (!(end_time > start_time)) {
-    throw Error(prefix + ".end_time = " + format_number(end_time) +
-                ": must be > start_time = " + format_number(start_time));
-  }
+  check.finite("start_time", start_time);
+  check.require(end_time > start_time, "end_time", end_time,
+                "must be > start_time = " + format_value(start_time));
 }
 
 ScriptedPedestrian::ScriptedPedestrian(ScriptedPedestrianSettings settings,
@@ -118,19 +105,17 @@ PedestrianSample ScriptedPedestrian::at(double t) const noexcept {
 TrackPedestrian::TrackPedestrian(std::vector<TrackSample> samples, double radius,
                                  const std::string& prefix)
     : samples_(std::move(samples)), radius_(radius) {
-  require_radius(prefix, radius);
-  if (samples_.empty()) throw Error(prefix + ".samples: empty: needs >= 1");
+  const SettingCheck check(prefix);
+  check.positive("radius", radius);
+  if (samples_.empty()) check.fail("samples", "", "empty: needs >= 1");
   for (std::size_t i = 0; i < samples_.size(); ++i) {
-    const std::string field = prefix + ".samples[" + std::to_string(i) + "]";
-    if (!std::isfinite(samples_[i].t)) {
-      throw Error(field + ".t = " + format_number(samples_[i].t) + ": must be finite");
-    }
-    if (!samples_[i].position.allFinite()) {
-      throw Error(field + ".position = " + format_point(samples_[i].position) + ": must be finite");
-    }
-    if (i > 0 && !(samples_[i].t > samples_[i - 1].t)) {
-      throw Error(field + ".t = " + format_number(samples_[i].t) +
-                  ": must be > the previous sample's t = " + format_number(samples_[i - 1].t));
+    const SettingCheck sample(check.path("samples[" + std::to_string(i) + "]"));
+    sample.finite("t", samples_[i].t);
+    sample.require(samples_[i].position.allFinite(), "position", samples_[i].position,
+                   "must be finite");
+    if (i > 0) {
+      sample.require(samples_[i].t > samples_[i - 1].t, "t", samples_[i].t,
+                     "must be > the previous sample's t = " + format_value(samples_[i - 1].t));
     }
   }
 }

@@ -6,15 +6,12 @@
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/sim/social_force_motion.hpp"
-#include "sim/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::sim {
 
 void ReactiveReplaySettings::validate() const {
-  if (!(std::isfinite(return_time) && return_time > 0.0)) {
-    throw Error("reactive_replay.return_time = " + internal::format_number(return_time) +
-                ": must be > 0");
-  }
+  cbfstl::internal::SettingCheck("reactive_replay").positive("return_time", return_time);
 }
 
 ReactiveReplayMotion::ReactiveReplayMotion(const Crowd& crowd,

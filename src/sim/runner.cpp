@@ -6,18 +6,10 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "sim/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::sim {
 namespace {
-
-using internal::format_number;
-
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) {
-    throw Error(std::string("runner.") + field + " = " + format_number(value) + ": " + rule);
-  }
-}
 
 // Step counts beyond this are a typo in duration or period, not a simulation (10^8 records
 // would be tens of gigabytes).
@@ -26,13 +18,13 @@ constexpr double kMaxSteps = 1e8;
 }  // namespace
 
 void RunnerSettings::validate() const {
-  require(std::isfinite(period) && period > 0.0, "period", period, "must be > 0");
-  require(std::isfinite(duration) && duration >= 0.0, "duration", duration, "must be >= 0");
-  require(duration / period <= kMaxSteps, "duration", duration,
-          "too many steps for the period (more than 1e8)");
-  require(std::isfinite(start_time), "start_time", start_time, "must be finite");
-  require(std::isfinite(user_radius) && user_radius > 0.0, "user_radius", user_radius,
-          "must be > 0");
+  const cbfstl::internal::SettingCheck check("runner");
+  check.positive("period", period);
+  check.non_negative("duration", duration);
+  check.require(duration / period <= kMaxSteps, "duration", duration,
+                "too many steps for the period (more than 1e8)");
+  check.finite("start_time", start_time);
+  check.positive("user_radius", user_radius);
 }
 
 Runner::Runner(control::Controller& controller, const Crowd& crowd,

@@ -5,18 +5,10 @@
 #include <string>
 
 #include "cbfstl/error.hpp"
-#include "sim/format.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::sim {
 namespace {
-
-using internal::format_number;
-
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) {
-    throw Error(std::string("social_force.") + field + " = " + format_number(value) + ": " + rule);
-  }
-}
 
 // theta is exactly 0 in a perfectly head-on meeting; counting it as "the other on my left"
 // makes both step to their right instead of braking into each other for ever.
@@ -61,25 +53,21 @@ Eigen::Vector2d shape_acceleration(const SocialForceSettings& s, const AgentStat
 }  // namespace
 
 void SocialForceSettings::validate() const {
-  require(std::isfinite(tau) && tau > 0.0, "tau", tau, "must be > 0");
-  require(std::isfinite(strength) && strength >= 0.0, "strength", strength, "must be >= 0");
-  require(std::isfinite(gamma) && gamma > 0.0, "gamma", gamma, "must be > 0");
-  require(std::isfinite(lambda) && lambda >= 0.0, "lambda", lambda, "must be >= 0");
-  require(std::isfinite(n) && n > 0.0, "n", n, "must be > 0");
-  require(std::isfinite(n_prime) && n_prime > 0.0, "n_prime", n_prime, "must be > 0");
-  require(std::isfinite(wall_strength) && wall_strength >= 0.0, "wall_strength", wall_strength,
-          "must be >= 0");
-  require(std::isfinite(wall_range) && wall_range > 0.0, "wall_range", wall_range, "must be > 0");
-  require(std::isfinite(body_stiffness) && body_stiffness >= 0.0, "body_stiffness", body_stiffness,
-          "must be >= 0");
-  require(std::isfinite(max_speed_factor) && max_speed_factor >= 1.0, "max_speed_factor",
-          max_speed_factor, "must be >= 1");
-  require(std::isfinite(cutoff_distance) && cutoff_distance > 0.0, "cutoff_distance",
-          cutoff_distance, "must be > 0");
-  require(std::isfinite(arrival_distance) && arrival_distance > 0.0, "arrival_distance",
-          arrival_distance, "must be > 0");
-  require(std::isfinite(track_end_slack) && track_end_slack >= 0.0, "track_end_slack",
-          track_end_slack, "must be >= 0");
+  const cbfstl::internal::SettingCheck check("social_force");
+  check.positive("tau", tau);
+  check.non_negative("strength", strength);
+  check.positive("gamma", gamma);
+  check.non_negative("lambda", lambda);
+  check.positive("n", n);
+  check.positive("n_prime", n_prime);
+  check.non_negative("wall_strength", wall_strength);
+  check.positive("wall_range", wall_range);
+  check.non_negative("body_stiffness", body_stiffness);
+  check.require(std::isfinite(max_speed_factor) && max_speed_factor >= 1.0, "max_speed_factor",
+                max_speed_factor, "must be >= 1");
+  check.positive("cutoff_distance", cutoff_distance);
+  check.positive("arrival_distance", arrival_distance);
+  check.non_negative("track_end_slack", track_end_slack);
 }
 
 Eigen::Vector2d interaction_acceleration(const SocialForceSettings& settings,

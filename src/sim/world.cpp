@@ -5,17 +5,27 @@
 #include <limits>
 
 #include "cbfstl/error.hpp"
-#include "sim/format.hpp"
+#include "common/setting_check.hpp"
 #include "stl/suggest.hpp"
 
 namespace cbfstl::sim {
 namespace {
 
-using internal::format_number;
-using internal::format_point;
+using cbfstl::internal::format_value;
+using cbfstl::internal::require;
+using cbfstl::internal::SettingCheck;
 
 void require_finite(const std::string& field, const Eigen::Vector2d& p) {
-  if (!p.allFinite()) throw Error(field + " = " + format_point(p) + ": must be finite");
+  require(p.allFinite(), field, p, "must be finite");
+}
+
+// `field: <count> <what>: needs >= <minimum>`.
+void require_count(const std::string& field, std::size_t count, std::size_t minimum,
+                   const char* what) {
+  if (count < minimum) {
+    throw SettingError(
+        field, "", std::to_string(count) + " " + what + ": needs >= " + std::to_string(minimum));
+  }
 }
 
 // Twice the signed area: > 0 for counter-clockwise vertices.
@@ -38,8 +48,9 @@ std::vector<std::string> keys(const Map& map) {
 }
 
 void require_new_name(const char* what, const std::string& name, bool exists) {
-  if (name.empty()) throw Error(std::string("world.") + what + ": empty name");
-  if (exists) throw Error(std::string("world.") + what + ": duplicate name '" + name + "'");
+  const std::string field = std::string("world.") + what;
+  if (name.empty()) throw SettingError(field, "", "empty name");
+  if (exists) throw SettingError(field, "", "duplicate name '" + name + "'");
 }
 
 }  // namespace
@@ -67,23 +78,17 @@ bool Region::contains(const Eigen::Vector2d& p) const noexcept {
 void World::add_disc(const cbf::Disc& disc) {
   const std::string field = "world.discs[" + std::to_string(obstacles_.discs.size()) + "]";
   require_finite(field + ".center", disc.center);
-  if (!(std::isfinite(disc.radius) && disc.radius > 0.0)) {
-    throw Error(field + ".radius = " + format_number(disc.radius) + ": must be > 0");
-  }
+  SettingCheck(field).positive("radius", disc.radius);
   obstacles_.discs.push_back(disc);
 }
 
 void World::add_wall(std::span<const Eigen::Vector2d> polyline) {
   const std::string field = "world.walls[" + std::to_string(num_walls_) + "]";
-  if (polyline.size() < 2) {
-    throw Error(field + ": " + std::to_string(polyline.size()) + " points: needs >= 2");
-  }
+  require_count(field, polyline.size(), 2, "points");
   for (std::size_t i = 0; i < polyline.size(); ++i) {
     require_finite(field + "[" + std::to_string(i) + "]", polyline[i]);
-    if (i > 0 && polyline[i] == polyline[i - 1]) {
-      throw Error(field + "[" + std::to_string(i) + "] = " + format_point(polyline[i]) +
-                  ": repeats the previous point");
-    }
+    require(i == 0 || polyline[i] != polyline[i - 1], field + "[" + std::to_string(i) + "]",
+            polyline[i], "repeats the previous point");
   }
   for (std::size_t i = 1; i < polyline.size(); ++i) {
     obstacles_.segments.push_back(cbf::Segment{polyline[i - 1], polyline[i]});
@@ -93,9 +98,7 @@ void World::add_wall(std::span<const Eigen::Vector2d> polyline) {
 
 void World::add_polygon(cbf::ConvexPolygon polygon) {
   const std::string field = "world.polygons[" + std::to_string(obstacles_.polygons.size()) + "]";
-  if (polygon.vertices.size() < 3) {
-    throw Error(field + ": " + std::to_string(polygon.vertices.size()) + " vertices: needs >= 3");
-  }
+  require_count(field, polygon.vertices.size(), 3, "vertices");
   for (std::size_t i = 0; i < polygon.vertices.size(); ++i) {
     require_finite(field + ".vertices[" + std::to_string(i) + "]", polygon.vertices[i]);
   }
@@ -108,18 +111,17 @@ void World::add_polygon(cbf::ConvexPolygon polygon) {
 void World::add_place(std::string name, const Place& place) {
   require_new_name("places", name, places_.contains(name));
   if (!(std::isfinite(place.x) && std::isfinite(place.y) && std::isfinite(place.theta))) {
-    throw Error("world.places." + name + " = (" + format_number(place.x) + ", " +
-                format_number(place.y) + ", " + format_number(place.theta) + "): must be finite");
+    throw SettingError("world.places." + name,
+                       "(" + format_value(place.x) + ", " + format_value(place.y) + ", " +
+                           format_value(place.theta) + ")",
+                       "must be finite");
   }
   places_.emplace(std::move(name), place);
 }
 
 void World::add_region(std::string name, Region region) {
   require_new_name("regions", name, regions_.contains(name));
-  if (region.vertices.size() < 3) {
-    throw Error("world.regions." + name + ": " + std::to_string(region.vertices.size()) +
-                " vertices: needs >= 3");
-  }
+  require_count("world.regions." + name, region.vertices.size(), 3, "vertices");
   for (std::size_t i = 0; i < region.vertices.size(); ++i) {
     require_finite("world.regions." + name + ".vertices[" + std::to_string(i) + "]",
                    region.vertices[i]);
@@ -130,7 +132,7 @@ void World::add_region(std::string name, Region region) {
 const Place& World::place(std::string_view name) const {
   const auto it = places_.find(name);
   if (it == places_.end()) {
-    throw Error(stl::internal::unknown_name_message("world.places", name, keys(places_)));
+    throw SettingError("world.places", "", stl::internal::unknown_name_rule(name, keys(places_)));
   }
   return it->second;
 }
@@ -138,7 +140,7 @@ const Place& World::place(std::string_view name) const {
 const Region& World::region(std::string_view name) const {
   const auto it = regions_.find(name);
   if (it == regions_.end()) {
-    throw Error(stl::internal::unknown_name_message("world.regions", name, keys(regions_)));
+    throw SettingError("world.regions", "", stl::internal::unknown_name_rule(name, keys(regions_)));
   }
   return it->second;
 }

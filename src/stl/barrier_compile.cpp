@@ -6,7 +6,7 @@
 #include <string>
 #include <tuple>
 
-#include "stl/number_format.hpp"
+#include "common/number_format.hpp"
 #include "stl/text.hpp"
 
 namespace cbfstl::stl::internal {
@@ -309,9 +309,11 @@ class Compiler {
     task.info.hard = is_static_safety(kind, interval, mask);
     if (rho_opt == kInf) rho_opt = settings_.unbounded_rho_opt;
     if (!(rho_opt > settings_.margin)) {
-      fail(top, concat({"its best robustness rho_opt = ", format_number(rho_opt, false),
-                        " is not above the margin r = ", format_number(settings_.margin, false),
-                        ", so no gamma ramp can reach r"}));
+      fail(
+          top,
+          concat({"its best robustness rho_opt = ", cbfstl::internal::format_value(rho_opt),
+                  " is not above the margin r = ", cbfstl::internal::format_value(settings_.margin),
+                  ", so no gamma ramp can reach r"}));
     }
     task.info.rho_opt = rho_opt;
     program_.tasks.push_back(std::move(task));

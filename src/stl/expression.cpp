@@ -110,7 +110,7 @@ std::string to_string(const Expression& e) {
   };
   switch (e.op) {
     case ExprOp::kConstant:
-      return internal::format_number(e.value);
+      return internal::format_literal(e.value);
     case ExprOp::kSignal:
       return e.name;
     case ExprOp::kNegate:

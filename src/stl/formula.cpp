@@ -69,7 +69,7 @@ const char* comparison_text(Comparison c) {
 std::string interval_text(const TimeInterval& i) {
   if (i.lower == 0.0 && !i.bounded()) return "";
   return internal::concat(
-      {"[", internal::format_number(i.lower), ", ", internal::format_number(i.upper), "]"});
+      {"[", internal::format_literal(i.lower), ", ", internal::format_literal(i.upper), "]"});
 }
 
 std::string nary(const Formula& f, const char* op) {

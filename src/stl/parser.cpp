@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 
+#include "common/number_format.hpp"
 #include "stl/lexer.hpp"
 #include "stl/suggest.hpp"
 
@@ -439,18 +440,11 @@ class Parser {
     advance();
     if (interval.lower > interval.upper) {
       fail(span_from(first), "time interval of " + describe(op) + " is empty: lower bound " +
-                                 format(interval.lower) + " > upper bound " +
-                                 format(interval.upper));
+                                 cbfstl::internal::format_value(interval.lower) +
+                                 " > upper bound " +
+                                 cbfstl::internal::format_value(interval.upper));
     }
     return interval;
-  }
-
-  static std::string format(double v) {
-    if (std::isinf(v)) return "inf";
-    std::string s = std::to_string(v);
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
   }
 
   double parse_time_bound(const Token& op, bool upper, const std::string& after) {

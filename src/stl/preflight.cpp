@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "common/number_format.hpp"
 #include "stl/ramp.hpp"
 
 namespace cbfstl::stl {
@@ -16,11 +16,8 @@ constexpr int kAscentIterations = 5000;
 /// A gradient norm below this is a flat spot [predicate unit / m].
 constexpr double kFlat = 1e-9;
 
-std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
-}
+// Three significant digits: a pre-flight line compares distances, speeds and times.
+std::string num(double v) { return cbfstl::internal::format_number(v, 3); }
 
 BarrierInput at(const Eigen::Vector2d& p) {
   BarrierInput in;

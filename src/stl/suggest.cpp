@@ -56,15 +56,14 @@ std::string nearest_name(std::string_view name, std::span<const std::string> can
 
 std::string did_you_mean(std::string_view name, std::span<const std::string> candidates) {
   const std::string best = nearest_name(name, candidates);
-  return best.empty() ? std::string() : "; did you mean '" + best + "'?";
+  return best.empty() ? std::string() : " (did you mean '" + best + "'?)";
 }
 
-std::string unknown_name_message(std::string_view what, std::string_view name,
-                                 std::span<const std::string> candidates) {
-  std::string message = std::string(what) + ": unknown name '" + std::string(name) + "'";
+std::string unknown_name_rule(std::string_view name, std::span<const std::string> candidates) {
+  std::string message = "unknown name '" + std::string(name) + "'";
   if (candidates.empty()) return message + " (none defined)";
-  const std::string nearest = nearest_name(name, candidates);
-  if (!nearest.empty()) return message + " (did you mean '" + nearest + "'?)";
+  const std::string hint = did_you_mean(name, candidates);
+  if (!hint.empty()) return message + hint;
   message += " (known:";
   for (const std::string& candidate : candidates) message += " '" + candidate + "'";
   return message + ")";

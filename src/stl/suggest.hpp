@@ -16,13 +16,14 @@ namespace cbfstl::stl::internal {
 [[nodiscard]] std::string nearest_name(std::string_view name,
                                        std::span<const std::string> candidates);
 
-/// "; did you mean 'X'?" or "".
+/// The one form of a suggestion in a message, ` (did you mean 'X'?)`, or "" without a close
+/// candidate.
 [[nodiscard]] std::string did_you_mean(std::string_view name,
                                        std::span<const std::string> candidates);
 
-/// `<what>: unknown name '<name>' (did you mean '<nearest>'?)`; without a close candidate it
-/// lists the known names `(known: 'A' 'B')`, without any `(none defined)`.
-[[nodiscard]] std::string unknown_name_message(std::string_view what, std::string_view name,
-                                               std::span<const std::string> candidates);
+/// `unknown name '<name>' (did you mean '<nearest>'?)`; without a close candidate it lists
+/// the known names `(known: 'A' 'B')`, without any `(none defined)`.
+[[nodiscard]] std::string unknown_name_rule(std::string_view name,
+                                            std::span<const std::string> candidates);
 
 }  // namespace cbfstl::stl::internal

@@ -18,6 +18,7 @@
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/atomic_file.hpp"
+#include "common/setting_check.hpp"
 
 extern char** environ;  // NOLINT: POSIX, for posix_spawn's envp
 
@@ -28,12 +29,6 @@ namespace fs = std::filesystem;
 
 // How much of ffmpeg's stderr goes into an error message: its last lines say what failed.
 constexpr std::size_t kStderrTailBytes = 1500;
-
-std::string number_text(double x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return {buffer, result.ptr};
-}
 
 std::string exit_text(int status) {
   if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
@@ -84,11 +79,10 @@ struct FileActions {
 }  // namespace
 
 void EncoderSettings::validate() const {
-  if (program.empty()) throw Error("video ffmpeg program = \"\": must not be empty");
-  if (crf < 0 || crf > 51) {
-    throw Error("video crf = " + std::to_string(crf) + ": must be in [0, 51]");
-  }
-  if (preset.empty()) throw Error("video preset = \"\": must not be empty");
+  using cbfstl::internal::require;
+  if (program.empty()) throw SettingError("video ffmpeg program", "\"\"", "must not be empty");
+  require(crf >= 0 && crf <= 51, "video crf", crf, "must be in [0, 51]");
+  if (preset.empty()) throw SettingError("video preset", "\"\"", "must not be empty");
 }
 
 std::string container_for(const fs::path& target) {
@@ -160,7 +154,7 @@ FfmpegEncoder::FfmpegEncoder(const fs::path& target, FrameSize size, double fps,
   settings.validate();
   RenderSettings{.size = size}.validate();
   if (!(fps > 0.0) || !std::isfinite(fps)) {
-    throw Error("video fps = " + number_text(fps) + ": must be > 0");
+    throw SettingError("video fps", cbfstl::internal::format_value(fps), "must be > 0");
   }
   const std::string container = container_for(target);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -183,7 +177,7 @@ FfmpegEncoder::FfmpegEncoder(const fs::path& target, FrameSize size, double fps,
                                    "-s",
                                    std::to_string(size.width) + "x" + std::to_string(size.height),
                                    "-r",
-                                   number_text(fps),
+                                   cbfstl::internal::format_exact(fps),
                                    "-i",
                                    "-",
                                    "-an",

@@ -7,6 +7,7 @@
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/video/frame_timeline.hpp"
+#include "common/setting_check.hpp"
 #include "video/cairo_draw.hpp"
 #include "video/layers.hpp"
 
@@ -53,9 +54,9 @@ void RenderSettings::validate() const {
   }
   if (size.width % 2 != 0) throw Error(prefix + "width must be even (H.264, 4:2:0)");
   if (size.height % 2 != 0) throw Error(prefix + "height must be even (H.264, 4:2:0)");
-  if (!(trail_seconds >= 0.0) || !std::isfinite(trail_seconds)) {
-    throw Error("video trail_seconds = " + std::to_string(trail_seconds) + ": must be >= 0");
-  }
+  cbfstl::internal::require(std::isfinite(trail_seconds) && trail_seconds >= 0.0,
+                            "video trail_seconds", trail_seconds,
+                            cbfstl::internal::non_negative_rule(trail_seconds));
 }
 
 struct FrameRenderer::Impl {

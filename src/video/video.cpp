@@ -5,6 +5,7 @@
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/video/frame_timeline.hpp"
+#include "common/setting_check.hpp"
 
 namespace cbfstl::video {
 
@@ -16,9 +17,8 @@ constexpr double kMaxFps = 240.0;
 void VideoOptions::validate() const {
   render.validate();
   encoder.validate();
-  if (!(fps > 0.0 && fps <= kMaxFps)) {
-    throw Error("video fps = " + std::to_string(fps) + ": must be in (0, 240]");
-  }
+  cbfstl::internal::require(fps > 0.0 && fps <= kMaxFps, "video fps", fps,
+                            "must be in (0, " + cbfstl::internal::format_number(kMaxFps) + "]");
 }
 
 VideoResult render_video(const RunFiles& run, const std::filesystem::path& target,

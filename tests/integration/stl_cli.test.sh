@@ -93,7 +93,7 @@ expect_in "$err" "the RTAMT operator 'a iff b' is not supported; write (a -> b) 
 run 2 monitor --spec 'always[0, 1 x > 0' --trace "$work/trace.csv"
 expect_in "$err" "cbfstl monitor: error: spec:1:13: expected ']' after the time bound, found 'x'" "stderr"
 run 2 monitor --spec 'always robot.z > 0' --trace "$work/trace.csv"
-expect_in "$err" "unknown signal 'robot.z': the trace has no such column; did you mean 'robot.x'?" "stderr"
+expect_in "$err" "unknown signal 'robot.z': the trace has no such column (did you mean 'robot.x'?)" "stderr"
 run 2 monitor --spec "$work/missing.stl" --trace "$work/trace.csv"
 expect_in "$err" "missing.stl: no such specification file" "stderr"
 run 2 monitor --spec 'x > 0' --trace "$work/none.csv"

@@ -179,7 +179,7 @@ TEST(FieldOfViewTerm, ValidationNamesFieldAndValue) {
   s.width = 0.0;
   expect_error(s, "fov.width = 0: must be in (0, pi)");
   s.width = pi;
-  expect_error(s, "fov.width = 3.14159: must be in (0, pi)");
+  expect_error(s, "fov.width = 3.141592653589793: must be in (0, pi)");
   s = {};
   s.bearing = std::nan("");
   expect_error(s, "fov.bearing = nan: must be finite");

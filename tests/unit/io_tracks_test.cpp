@@ -79,7 +79,7 @@ TEST(IoTracks, MalformedLinesAreNamed) {
             "t.txt:2: ped_id 1 at frame_id 10: not after its previous row (line 1)");
   TrackFileSettings bad;
   bad.frame_period = 0.0;
-  EXPECT_EQ(error_of("", bad), "tracks.frame_period = 0: must be a finite number > 0");
+  EXPECT_EQ(error_of("", bad), "tracks.frame_period = 0: must be > 0");
   EXPECT_THAT([] { (void)read_tracks("/nonexistent/tracks.txt", {}); },
               ::testing::ThrowsMessage<Error>("/nonexistent/tracks.txt: no such track file"));
 }

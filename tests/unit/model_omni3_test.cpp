@@ -106,7 +106,7 @@ TEST(Omni3, ValidationNamesFieldAndValue) {
   expect_error([](Omni3Settings& s) { s.wheel_distance = 0.0; },
                "omni3.wheel_distance = 0: must be > 0");
   expect_error([](Omni3Settings& s) { s.max_wheel_speed = std::nan(""); },
-               "omni3.max_wheel_speed = nan: must be > 0");
+               "omni3.max_wheel_speed = nan: must be a finite number > 0");
   expect_error(
       [](Omni3Settings& s) { s.mount_angles[1] = std::numeric_limits<double>::infinity(); },
       "omni3.mount_angles[1] = inf: must be finite");

@@ -233,8 +233,8 @@ TEST(StlMonitor, UnknownSignalNamesTheNearestColumn) {
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "spec:1:8: unknown signal 'robto.x': the trace has no such column; did you mean "
-              "'robot.x'?\n  always robto.x > 0\n         ^~~~~~~");
+              "spec:1:8: unknown signal 'robto.x': the trace has no such column (did you mean "
+              "'robot.x'?)\n  always robto.x > 0\n         ^~~~~~~");
   }
 }
 

@@ -91,7 +91,7 @@ TEST(StlOnlineMonitor, UnknownColumnIsASetupError) {
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "unknown signal 'robot.xx': the trace has no such column; did you mean 'robot.x'?");
+              "unknown signal 'robot.xx': the trace has no such column (did you mean 'robot.x'?)");
   }
 }
 

@@ -157,21 +157,21 @@ TEST(StlParserErrors, UnknownNamesSuggestTheNearest) {
   Vocabulary v = navigation();
   v.set_signals({"robot.x", "robot.y", "user.x", "user.y", "robot.speed"});
   EXPECT_EQ(headline("robto.x > 0", v),
-            "spec:1:1: unknown signal 'robto.x'; did you mean 'robot.x'?");
+            "spec:1:1: unknown signal 'robto.x' (did you mean 'robot.x'?)");
   EXPECT_EQ(headline("dist(robot, Hom) < 1", v),
-            "spec:1:13: 'Hom' is not a place or an entity (argument 2 of dist()); did you mean "
-            "'Home'?");
+            "spec:1:13: 'Hom' is not a place or an entity (argument 2 of dist()) (did you mean "
+            "'Home'?)");
   EXPECT_EQ(headline("in(robot, Coridor)", v),
-            "spec:1:11: unknown region 'Coridor'; did you mean 'Corridor'?");
+            "spec:1:11: unknown region 'Coridor' (did you mean 'Corridor'?)");
   EXPECT_EQ(headline("alway[0,1] x"),
-            "spec:1:1: unknown temporal operator 'alway'; did you mean "
-            "'always'?");
+            "spec:1:1: unknown temporal operator 'alway' (did you mean "
+            "'always'?)");
   EXPECT_EQ(headline("x > 0 and alwys robot.x <= 2"),
-            "spec:1:11: unknown operator 'alwys'; did you mean 'always'?");
+            "spec:1:11: unknown operator 'alwys' (did you mean 'always'?)");
   EXPECT_EQ(headline("(evntually x)"),
-            "spec:1:2: unknown operator 'evntually'; did you mean 'eventually'?");
+            "spec:1:2: unknown operator 'evntually' (did you mean 'eventually'?)");
   EXPECT_EQ(headline("mn(x, y) > 0"),
-            "spec:1:1: unknown function 'mn'; did you mean 'min'? (functions: abs, sqrt, min, "
+            "spec:1:1: unknown function 'mn' (did you mean 'min'?) (functions: abs, sqrt, min, "
             "max, norm, dist, in)");
   EXPECT_EQ(headline("Home > 1", v),
             "spec:1:1: 'Home' is a place (a point); use Home.x, Home.y or dist(robot, Home)");

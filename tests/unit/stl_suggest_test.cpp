@@ -28,14 +28,14 @@ TEST(StlSuggest, FarOrExactNamesAreNoSuggestion) {
 }
 
 TEST(StlSuggest, Messages) {
-  EXPECT_EQ(did_you_mean("HomPose", kPlaces), "; did you mean 'HomePose'?");
+  EXPECT_EQ(did_you_mean("HomPose", kPlaces), " (did you mean 'HomePose'?)");
   EXPECT_EQ(did_you_mean("Kitchen", kPlaces), "");
-  EXPECT_EQ(unknown_name_message("world.places", "HomPose", kPlaces),
-            "world.places: unknown name 'HomPose' (did you mean 'HomePose'?)");
-  EXPECT_EQ(unknown_name_message("world.places", "Kitchen", kPlaces),
-            "world.places: unknown name 'Kitchen' (known: 'ChargePose' 'HomePose' 'Platform2')");
-  EXPECT_EQ(unknown_name_message("world.regions", "Hall", std::vector<std::string>{}),
-            "world.regions: unknown name 'Hall' (none defined)");
+  EXPECT_EQ(unknown_name_rule("HomPose", kPlaces),
+            "unknown name 'HomPose' (did you mean 'HomePose'?)");
+  EXPECT_EQ(unknown_name_rule("Kitchen", kPlaces),
+            "unknown name 'Kitchen' (known: 'ChargePose' 'HomePose' 'Platform2')");
+  EXPECT_EQ(unknown_name_rule("Hall", std::vector<std::string>{}),
+            "unknown name 'Hall' (none defined)");
 }
 
 }  // namespace

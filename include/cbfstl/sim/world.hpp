@@ -50,8 +50,8 @@ class World {
 
   [[nodiscard]] const cbf::StaticObstacles& obstacles() const noexcept { return obstacles_; }
 
-  /// The place called `name`; throws cbfstl::Error `world.places: unknown name 'Hom' (did you
-  /// mean 'Home'?)` for an unknown name.
+  /// The place called `name`; throws cbfstl::SettingError `world.places: unknown name 'Hom'
+  /// (did you mean 'Home'?)` for an unknown name (its rule() the part after the field).
   [[nodiscard]] const Place& place(std::string_view name) const;
   /// The region called `name`; throws like place().
   [[nodiscard]] const Region& region(std::string_view name) const;

@@ -32,11 +32,9 @@ Eigen::Vector3d read_pose_or_place(YamlContext& context, const YAML::Node& node,
       const sim::Place& place = world.place(name);
       place_name = name;
       return {place.x, place.y, place.theta};
-    } catch (const Error& e) {
+    } catch (const SettingError& e) {
       // `world.places: unknown name 'X' (did you mean 'Y'?)`: keep the reason, name the field.
-      const std::string message = e.what();
-      const std::size_t colon = message.find(": ");
-      context.fail(node, path, colon == std::string::npos ? message : message.substr(colon + 2));
+      context.fail(node, path, e.rule());
     }
   }
   return read_pose(context, node, path);

@@ -63,12 +63,14 @@ sim::ScriptedPedestrian read_scripted(YamlContext& context, const YAML::Node& no
   const auto guarded = [&](const auto& make) {
     try {
       return make();
-    } catch (const Error& e) {
-      // The messages of constant_velocity() name the walker `constant_velocity`.
-      std::string message = e.what();
+    } catch (const SettingError& e) {
+      // constant_velocity() names the walker `constant_velocity`: the file calls it `path`.
       const std::string own = "constant_velocity";
-      if (message.starts_with(own)) message = path + message.substr(own.size());
-      context.rethrow(Error(message), path, node);
+      std::string field = e.field();
+      if (field.starts_with(own)) field = path + field.substr(own.size());
+      context.rethrow(SettingError(field, e.value(), e.rule()), path, node);
+    } catch (const Error& e) {
+      context.rethrow(e, path, node);
     }
   };
   if (velocity.IsDefined()) {

@@ -73,12 +73,12 @@ void read_world(YamlContext& context, const YAML::Node& node, Scenario& scenario
                     cbf::StaticObstacles single;
                     single.polygons.push_back(polygon);
                     (void)cbf::ObstacleTerm(std::move(single));
-                  } catch (const Error& e) {
-                    const std::string message = e.what();
+                  } catch (const SettingError& e) {
                     const std::string own = "polygons[0]";
-                    context.fail_at(item,
-                                    path + (message.starts_with(own) ? message.substr(own.size())
-                                                                     : ": " + message));
+                    const std::string field = e.field().starts_with(own)
+                                                  ? path + e.field().substr(own.size())
+                                                  : path + "." + e.field();
+                    throw SettingError(field, e.value(), e.rule(), context.where(item));
                   }
                   guarded(item, path, [&] { world.add_polygon(std::move(polygon)); });
                 });

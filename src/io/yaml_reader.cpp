@@ -4,12 +4,12 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <set>
 
 #include "cbfstl/io/scenario.hpp"
+#include "common/number_format.hpp"
 #include "stl/suggest.hpp"
 
 namespace cbfstl::io::internal {
@@ -63,11 +63,6 @@ std::vector<std::string> split_path(std::string_view path) {
     start = dot + 1;
   }
   return parts;
-}
-
-bool is_path_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '[' ||
-         c == ']';
 }
 
 // The node standing for a map's position: the map, else (a map merged from several files has
@@ -167,10 +162,12 @@ void YamlContext::warn(const YAML::Node& node, const std::string& path, const st
 
 void YamlContext::rethrow(const Error& error, const std::string& section,
                           const YAML::Node& fallback) const {
-  std::string message = error.what();
-  std::size_t length = 0;
-  while (length < message.size() && is_path_char(message[length])) ++length;
-  const std::vector<std::string> named = split_path(std::string_view(message).substr(0, length));
+  const auto* setting = dynamic_cast<const SettingError*>(&error);
+  if (setting == nullptr) throw Error(where(fallback) + ": " + error.what());
+  // The library names its own field (`obstacles.robot_radius`); the file wrote it under its
+  // section (`controller.obstacles.robot_radius`): the recorded path with most trailing
+  // components in common is that value.
+  const std::vector<std::string> named = split_path(setting->field());
   const std::pair<std::string, YAML::Node>* best = nullptr;
   std::size_t best_common = 0;
   for (const auto& entry : values_) {
@@ -187,8 +184,10 @@ void YamlContext::rethrow(const Error& error, const std::string& section,
       best_common = common;
     }
   }
-  if (best == nullptr || length == 0) throw Error(where(fallback) + ": " + message);
-  throw Error(where(best->second) + ": " + best->first + message.substr(length));
+  if (best == nullptr) {
+    throw SettingError(setting->field(), setting->value(), setting->rule(), where(fallback));
+  }
+  throw SettingError(best->first, setting->value(), setting->rule(), where(best->second));
 }
 
 std::string describe(const YAML::Node& node) {
@@ -229,10 +228,10 @@ double read_angle(YamlContext& context, const YAML::Node& node, const std::strin
   // degree value written without its unit. Say so rather than guess.
   double number = 0.0;
   if (std::abs(value) > 2.0 * std::numbers::pi && parse_double(trim(node.Scalar()), number)) {
-    char degrees[32];
-    std::snprintf(degrees, sizeof degrees, "%.4g", value * 180.0 / std::numbers::pi);
+    const std::string degrees =
+        cbfstl::internal::format_number(value * 180.0 / std::numbers::pi, 4);
     context.warn(node, path, describe(node),
-                 "read as radians (a number is radians; this is " + std::string(degrees) +
+                 "read as radians (a number is radians; this is " + degrees +
                      " deg, more than a turn); write '" + std::string(trim(node.Scalar())) +
                      " deg' if degrees are meant");
   }
@@ -414,11 +413,8 @@ void MapReader::finish() const {
       context_.fail_at(key, path_of(name) + ": duplicate key");
     }
     if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
-    const std::string nearest = stl::internal::nearest_name(name, known_);
-    std::string hint;
-    if (!nearest.empty()) {
-      hint = " (did you mean '" + nearest + "'?)";
-    } else {
+    std::string hint = stl::internal::did_you_mean(name, known_);
+    if (hint.empty()) {
       hint = " (known keys:";
       for (const std::string& k : known_) hint += " " + k;
       hint += ")";
@@ -429,11 +425,9 @@ void MapReader::finish() const {
 
 void MapReader::fail_choice(const YAML::Node& node, const std::string& path,
                             const std::vector<std::string>& names) const {
-  const std::string nearest = stl::internal::nearest_name(describe(node), names);
   std::string message = "expected one of";
   for (std::size_t i = 0; i < names.size(); ++i) message += (i == 0 ? " " : ", ") + names[i];
-  if (!nearest.empty()) message += " (did you mean '" + nearest + "'?)";
-  context_.fail(node, path, message);
+  context_.fail(node, path, message + stl::internal::did_you_mean(describe(node), names));
 }
 
 YAML::Node parse_yaml(std::string_view yaml, const std::string& file_name) {

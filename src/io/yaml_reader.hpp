@@ -73,9 +73,10 @@ class YamlContext {
   /// The warnings so far, in the order found.
   [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
   /// Re-throws a setup error from the library (e.g. a settings struct's validate()) at the
-  /// position of the value it names: the message's leading field path is matched against the
-  /// recorded paths under `section` (most trailing components in common wins) and replaced by
-  /// the file's path. Without a match the message is kept and `fallback` is the position.
+  /// position of the value it names: a SettingError's field is matched against the recorded
+  /// paths under `section` (most trailing components in common wins) and replaced by the
+  /// file's path, and the result is a SettingError with that position as where(). Without a
+  /// match, or for another Error, the message is kept and `fallback` is the position.
   [[noreturn]] void rethrow(const Error& error, const std::string& section,
                             const YAML::Node& fallback) const;
 

@@ -67,6 +67,31 @@ TEST(ControllerSettings, RejectsBadValuesNamingTheField) {
   EXPECT_THROW(Controller(robot, {}, s), Error);
 }
 
+// Nested settings name their field under the controller's path, as data a loader can use.
+TEST(ControllerSettings, ValidationErrorsCarryFieldValueAndRule) {
+  ControllerSettings s;
+  s.liveness.detect_time = 0.0;
+  try {
+    s.validate();
+    FAIL() << "expected cbfstl::SettingError";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.where(), "");
+    EXPECT_EQ(e.field(), "controller.liveness.detect_time");
+    EXPECT_EQ(e.value(), "0");
+    EXPECT_EQ(e.rule(), "must be > 0");
+  }
+  s = ControllerSettings{};
+  s.sampling_period = kNaN;
+  try {
+    s.validate();
+    FAIL() << "expected cbfstl::SettingError";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.field(), "controller.sampling_period");
+    EXPECT_EQ(e.value(), "nan");
+    EXPECT_EQ(e.rule(), "must be a finite number >= 0");
+  }
+}
+
 TEST(Controller, NothingToDoGivesZeroCommand) {
   const model::Omni3 robot;
   Controller controller(robot, {}, settings_without_fov());

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "cbfstl/io/scenario.hpp"
@@ -22,6 +23,29 @@ std::string error_of(std::string_view text) {
     return e.what();
   }
   return "";
+}
+
+// The SettingError that loading `text` throws, if any.
+std::optional<SettingError> setting_error_of(std::string_view text) {
+  try {
+    (void)load_scenario_text(text, "test.yaml");
+  } catch (const SettingError& e) {
+    return e;
+  } catch (const Error&) {
+  }
+  return std::nullopt;
+}
+
+// Expects loading `text` to throw a SettingError with these parts.
+void expect_setting_error(std::string_view text, const std::string& where, const std::string& field,
+                          const std::string& value, const std::string& rule) {
+  SCOPED_TRACE(std::string(text));
+  const std::optional<SettingError> e = setting_error_of(text);
+  ASSERT_TRUE(e.has_value()) << "no SettingError: " << error_of(text);
+  EXPECT_EQ(e->where(), where);
+  EXPECT_EQ(e->field(), field);
+  EXPECT_EQ(e->value(), value);
+  EXPECT_EQ(e->rule(), rule);
 }
 
 TEST(IoScenarioErrors, UnknownKeysAreNamedWithASuggestion) {
@@ -72,7 +96,7 @@ TEST(IoScenarioErrors, BadValuesNameTheFieldAndTheValue) {
 
 TEST(IoScenarioErrors, ValidationFailuresPointAtTheOffendingValue) {
   EXPECT_EQ(error_of("controller:\n  stl_gain: 2\n  max_speed: -1\n"),
-            "test.yaml:3:14: controller.max_speed = -1: must be a finite number > 0");
+            "test.yaml:3:14: controller.max_speed = -1: must be > 0");
   // Nested struct messages (`people.robot_radius`) get the file's full path.
   EXPECT_EQ(error_of("controller:\n  people:\n    robot_radius: -0.5\n"),
             "test.yaml:3:19: controller.people.robot_radius = -0.5: must be > 0");
@@ -158,7 +182,38 @@ TEST(IoScenarioErrors, WorldAndReferenceErrors) {
               ::testing::StartsWith("test.yaml:1:31: pedestrians.tracks[0].file = missing.txt: "
                                     "missing.txt: no such track file"));
   EXPECT_EQ(error_of("pedestrians: {tracks: [{file: x.txt, frame_period: 0}]}"),
-            "test.yaml:1:52: pedestrians.tracks[0].frame_period = 0: must be a finite number > 0");
+            "test.yaml:1:52: pedestrians.tracks[0].frame_period = 0: must be > 0");
+}
+
+// Each section the loader validates re-throws the library's SettingError at the value in the
+// file, with the file's path for the field, from the error's data (not its message text).
+TEST(IoScenarioErrors, ValidationErrorsArriveAsDataAtTheirPosition) {
+  expect_setting_error("controller:\n  stl_gain: 2\n  max_speed: -1\n", "test.yaml:3:14",
+                       "controller.max_speed", "-1", "must be > 0");
+  expect_setting_error("controller:\n  liveness: {escape_speed: 0}\n", "test.yaml:2:28",
+                       "controller.liveness.escape_speed", "0", "must be > 0");
+  expect_setting_error("robot:\n  omni3: {wheel_radius: -0.1}\n", "test.yaml:2:25",
+                       "robot.omni3.wheel_radius", "-0.1", "must be > 0");
+  expect_setting_error("sim: {duration: -2}\n", "test.yaml:1:17", "sim.duration", "-2",
+                       "must be >= 0");
+  expect_setting_error("user:\n  follower: {gain: 0}\n", "test.yaml:2:20", "user.follower.gain",
+                       "0", "must be > 0");
+  expect_setting_error("specification:\n  barrier: {kappa: 1.0000001}\n", "test.yaml:2:20",
+                       "specification.barrier.kappa", "1.0000001", "must be in (0, 1]");
+  expect_setting_error("pedestrians:\n  social_force: {tau: 0}\n", "test.yaml:2:23",
+                       "pedestrians.social_force.tau", "0", "must be > 0");
+  expect_setting_error("world: {discs: [{center: [1, 2], radius: 0}]}\n", "test.yaml:1:42",
+                       "world.discs[0].radius", "0", "must be > 0");
+  expect_setting_error("world: {walls: [[[0, 0]]]}\n", "test.yaml:1:17", "world.walls[0]", "",
+                       "1 points: needs >= 2");
+  expect_setting_error("world:\n  polygons:\n    - [[0, 0], [1, 0], [2, 0]]\n", "test.yaml:3:7",
+                       "world.polygons[0]", "", "not convex (vertices 0, 1, 2 are collinear)");
+  // constant_velocity() names its walker `constant_velocity`: the error names the file's.
+  expect_setting_error(
+      "pedestrians:\n  scripted:\n    - {position: [0, 0], velocity: [1, 0], radius: -1}\n",
+      "test.yaml:3:52", "pedestrians.scripted[0].radius", "-1", "must be > 0");
+  expect_setting_error("pedestrians: {tracks: [{file: x.txt, frame_period: 0}]}", "test.yaml:1:52",
+                       "pedestrians.tracks[0].frame_period", "0", "must be > 0");
 }
 
 TEST(IoScenarioErrors, InvalidYamlIsPositioned) {

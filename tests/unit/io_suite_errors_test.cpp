@@ -74,6 +74,19 @@ TEST(SuiteErrors, BadLegSetting) {
               HasSubstr("suite.yaml:2:20: legs.directions = 0: must be >= 1"));
 }
 
+// The suite's own settings (legs) re-throw their SettingError at the value, as data.
+TEST(SuiteErrors, BadLegSettingArrivesAsData) {
+  try {
+    (void)load_suite_text(kBase + "legs: {tail_time: -1}\n", "suite.yaml");
+    ADD_FAILURE() << "loaded";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.where(), "suite.yaml:2:19");
+    EXPECT_EQ(e.field(), "legs.tail_time");
+    EXPECT_EQ(e.value(), "-1");
+    EXPECT_EQ(e.rule(), "must be >= 0");
+  }
+}
+
 TEST(SuiteErrors, MissingBaseFile) {
   EXPECT_THAT(
       error_of("base: no-such.yaml\n"),
@@ -82,7 +95,7 @@ TEST(SuiteErrors, MissingBaseFile) {
 
 TEST(SuiteErrors, ErrorInTheBaseNamesTheBaseFile) {
   EXPECT_EQ(error_of("base: {controller: {max_speed: 0}}\n"),
-            "suite.yaml:1:32: controller.max_speed = 0: must be a finite number > 0");
+            "suite.yaml:1:32: controller.max_speed = 0: must be > 0");
 }
 
 }  // namespace

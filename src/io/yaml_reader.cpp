@@ -132,7 +132,7 @@ std::filesystem::path YamlContext::directory_of(const YAML::Node& node) const {
 
 void YamlContext::fail(const YAML::Node& node, const std::string& path,
                        const std::string& message) const {
-  throw Error(where(node) + ": " + path + " = " + describe(node) + ": " + message);
+  throw SettingError(path, describe(node), message, where(node));
 }
 
 void YamlContext::fail_at(const YAML::Node& node, const std::string& text) const {
@@ -164,6 +164,7 @@ void YamlContext::rethrow(const Error& error, const std::string& section,
                           const YAML::Node& fallback) const {
   const auto* setting = dynamic_cast<const SettingError*>(&error);
   if (setting == nullptr) throw Error(where(fallback) + ": " + error.what());
+  if (!setting->where().empty()) throw *setting;  // placed already (a value read from the file)
   // The library names its own field (`obstacles.robot_radius`); the file wrote it under its
   // section (`controller.obstacles.robot_radius`): the recorded path with most trailing
   // components in common is that value.

@@ -44,7 +44,8 @@ class YamlContext {
   [[nodiscard]] std::string where(const YAML::Node& node) const;
   /// The directory of the document that wrote the node (the first document's if none did).
   [[nodiscard]] std::filesystem::path directory_of(const YAML::Node& node) const;
-  /// Throws `FILE:LINE:COL: PATH = VALUE: message` at `node`.
+  /// Throws `FILE:LINE:COL: PATH = VALUE: message` at `node`: a SettingError whose where() is
+  /// the position, field() the path, value() the value as written, rule() the message.
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
                          const std::string& message) const;
   /// Throws `FILE:LINE:COL: text` at `node`.
@@ -76,7 +77,8 @@ class YamlContext {
   /// position of the value it names: a SettingError's field is matched against the recorded
   /// paths under `section` (most trailing components in common wins) and replaced by the
   /// file's path, and the result is a SettingError with that position as where(). Without a
-  /// match, or for another Error, the message is kept and `fallback` is the position.
+  /// match, or for another Error, the message is kept and `fallback` is the position. A
+  /// SettingError that has a position already is re-thrown as it is.
   [[noreturn]] void rethrow(const Error& error, const std::string& section,
                             const YAML::Node& fallback) const;
 

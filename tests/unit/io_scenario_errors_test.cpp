@@ -216,6 +216,16 @@ TEST(IoScenarioErrors, ValidationErrorsArriveAsDataAtTheirPosition) {
                        "pedestrians.tracks[0].frame_period", "0", "must be > 0");
 }
 
+// Values the loader itself rejects carry the same parts, the value as the file writes it.
+TEST(IoScenarioErrors, ReadErrorsArriveAsData) {
+  expect_setting_error("controller:\n  max_speed: fast\n", "test.yaml:2:14", "controller.max_speed",
+                       "fast", "expected a number");
+  expect_setting_error("sim: {seed: -1}", "test.yaml:1:13", "sim.seed", "-1",
+                       "must be in [0, 4294967295]");
+  expect_setting_error("world: {places: {Home: [0, 0]}}\nrobot: {initial: Hom}\n", "test.yaml:2:18",
+                       "robot.initial", "Hom", "unknown name 'Hom' (did you mean 'Home'?)");
+}
+
 TEST(IoScenarioErrors, InvalidYamlIsPositioned) {
   EXPECT_THAT(error_of("controller: {max_speed: 1\n"), ::testing::StartsWith("test.yaml:"));
   EXPECT_THAT(error_of("controller: {max_speed: 1\n"), ::testing::HasSubstr("invalid YAML"));

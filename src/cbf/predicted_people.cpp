@@ -123,9 +123,12 @@ int PredictedPeopleTerm::write(const TermInput& input,
   const Eigen::Vector2d p = input.x.head<2>();
   const double margin = people_.robot_radius + people_.safety_margin;
   // Equal steps ending at the horizon.
-  const double step = settings_.horizon / points_;
+  // Constant velocity predicts a straight path: one segment is exact, and the rows' cost
+  // grows with the segments (100 people at 3 s in 0.5 s steps: 5.5 against 4.4 us p50).
+  const int points = predictor_ == &constant_velocity_ ? 1 : points_;
+  const double step = settings_.horizon / points;
   std::array<Eigen::Vector2d, kMaxPredictedPoints> path;
-  const std::span<Eigen::Vector2d> predicted(path.data(), static_cast<std::size_t>(points_));
+  const std::span<Eigen::Vector2d> predicted(path.data(), static_cast<std::size_t>(points));
   std::size_t k = 0;
   const auto capacity = static_cast<std::size_t>(people_.max_people);
   for (std::size_t j = 0; j < input.people.size() && j < capacity && k < out.size(); ++j) {

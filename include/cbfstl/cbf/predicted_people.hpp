@@ -62,8 +62,9 @@ struct AnticipationSettings {
   /// half the speed cap with the user in tow; on the real-crowds suite the course rows do
   /// better at 3 s than at 1.5 or 2 s (docs/evaluation.md).
   double horizon = 3.0;
-  /// Time between predicted points [s], > 0; the path has ceil(horizon / step) segments, at
-  /// most kMaxPredictedPoints. For constant velocity one segment is exact.
+  /// Time between predicted points [s], > 0; a predictor's path has ceil(horizon / step)
+  /// segments, at most kMaxPredictedPoints. The constant-velocity predictor's path is one
+  /// segment whatever the step: it is exact.
   double step = 0.5;
   /// The heading uncertainty of a prediction [rad], >= 0: a person walking at speed v may
   /// turn, so its position s seconds ahead is known to within about spread v s (15 degrees at

@@ -37,6 +37,26 @@ void GuidingLegSettings::validate(const std::string& prefix) const {
   check.non_negative("tail_time", tail_time);
   check.require(std::isfinite(window_factor) && window_factor >= 1.0, "window_factor",
                 window_factor, "must be >= 1");
+  check.non_negative("start_clearance", start_clearance);
+}
+
+double clear_start_time(std::span<const sim::TrackPedestrian> tracks,
+                        const Eigen::Vector2d& position, double clearance, double start,
+                        double latest) {
+  constexpr double kStep = 0.1;
+  const auto occupied = [&](double t) {
+    for (const sim::TrackPedestrian& track : tracks) {
+      const sim::PedestrianSample sample = track.at(t);
+      if (sample.present && (sample.person.position - position).norm() < clearance) return true;
+    }
+    return false;
+  };
+  // Whole steps from the start, so that the times stay on the start's 0.1 s grid.
+  for (int k = 0; start + k * kStep <= latest + 1e-9; ++k) {
+    const double t = std::round((start + k * kStep) * 10.0) / 10.0;
+    if (!occupied(t)) return t;
+  }
+  return start;
 }
 
 SceneExtent scene_extent(std::span<const sim::TrackPedestrian> tracks, double percentile_low) {

@@ -371,9 +371,19 @@ class SuiteLoader {
                                        internal::value_text(internal::number_node(task.duration)) +
                                        " s): no episode");
     }
+    // A start may move on until the robot's start is clear, by less than half the spacing of
+    // the start times: the episodes keep their order and their ids stay apart.
+    const double spacing = times.size() > 1 ? times[1] - times[0] : 2.0 * kMaxStartShift;
+    const double shift = std::min(kMaxStartShift, 0.5 * spacing - 0.1);
+    const double last_start = scene.extent.last_time - task.duration;
     for (const GuidingLeg& leg : legs) {
       const double degrees = leg.direction * 180.0 / std::numbers::pi;
-      for (const double start : times) {
+      for (const double spread : times) {
+        const double start =
+            scene.legs.start_clearance > 0.0
+                ? clear_start_time(scene.recording, leg.robot.head<2>(), scene.legs.start_clearance,
+                                   spread, std::min(spread + shift, last_start))
+                : spread;
         Draft draft;
         draft.guiding = true;
         draft.origin = scene.node;

@@ -58,6 +58,7 @@ void read_leg_settings(MapReader& map, GuidingLegSettings& legs) {
   map.field("reach_tolerance", legs.reach_tolerance);
   map.field("tail_time", legs.tail_time);
   map.field("window_factor", legs.window_factor);
+  map.field("start_clearance", legs.start_clearance);
 }
 
 SceneSource read_scene(YamlContext& context, const YAML::Node& item, const std::string& path,
@@ -105,6 +106,7 @@ SceneSource read_scene(YamlContext& context, const YAML::Node& item, const std::
   if (scene.extent.samples == 0) {
     context.fail(file, map.path_of("file"), "the track file holds no sample: no episode");
   }
+  scene.recording = std::move(tracks);
   return scene;
 }
 

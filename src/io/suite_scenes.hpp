@@ -26,7 +26,9 @@ struct SceneSource {
   bool has_max_people = false;  ///< the entry sets `max_people`
   GuidingLegSettings legs;      ///< the suite's `legs:` with the entry's own keys on top
   SceneExtent extent;           ///< of the whole recording, in file time
-  YAML::Node node;              ///< the entry, for messages
+  /// Everyone in the recording, in file time (where the episodes' robots may start).
+  std::vector<sim::TrackPedestrian> recording;
+  YAML::Node node;  ///< the entry, for messages
 };
 
 /// Reads the keys of GuidingLegSettings (`length`, `directions`, ...) from `map` onto `legs`.

@@ -94,6 +94,26 @@ TEST(GuidingLegs, ExtentIsMedianAndPercentileBox) {
   EXPECT_DOUBLE_EQ(extent.last_time, 40.0);
 }
 
+TEST(GuidingLegs, AStartTimeMovesOnUntilTheRobotsStartIsClear) {
+  // Someone stands on the robot's start (0, 0) until t = 2 s, then walks off along x at
+  // 5 m/s; someone else stays 3 m away all along.
+  const std::vector<sim::TrackPedestrian> tracks{
+      sim::TrackPedestrian({{0.0, {0.0, 0.0}}, {2.0, {0.0, 0.0}}, {3.0, {5.0, 0.0}}}),
+      sim::TrackPedestrian({{0.0, {3.0, 0.0}}, {10.0, {3.0, 0.0}}})};
+  const Eigen::Vector2d robot(0.0, 0.0);
+  // At 2.1 s the first is 0.5 m off, at 2.2 s 1 m: clear of 1 m from then on.
+  EXPECT_DOUBLE_EQ(clear_start_time(tracks, robot, 1.0, 0.0, 5.0), 2.2);
+  EXPECT_DOUBLE_EQ(clear_start_time(tracks, robot, 1.0, 1.3, 5.0), 2.2);
+  // Not clear before `latest`: the start as it was.
+  EXPECT_DOUBLE_EQ(clear_start_time(tracks, robot, 1.0, 0.4, 1.5), 0.4);
+  // Clear at once (the second person is 3 m off).
+  EXPECT_DOUBLE_EQ(clear_start_time(tracks, robot, 1.0, 2.5, 5.0), 2.5);
+  // The second person counts too: 0.5 m from (3.5, 0) all along, so never clear.
+  EXPECT_DOUBLE_EQ(clear_start_time(tracks, {3.5, 0.0}, 1.0, 5.0, 9.0), 5.0);
+  // Nor does anyone count once gone: the first has left by 3 s.
+  EXPECT_DOUBLE_EQ(clear_start_time(tracks, {5.0, 0.0}, 1.0, 2.9, 5.0), 3.1);
+}
+
 TEST(GuidingLegs, SettingsNameTheBadField) {
   GuidingLegSettings settings;
   settings.length = -1;

@@ -37,6 +37,12 @@ struct GuidingLegSettings {
   /// within 1.5 x the same episode without people" (docs/evaluation.md); 1 asks for a straight run
   /// at the ramp's pace.
   double window_factor = 1.5;
+  /// At an episode's start no recorded person's centre is within this distance of the robot's
+  /// start [m], >= 0 (0: the start times as spread): a start time that has someone there moves
+  /// on in steps of 0.1 s, by at most kMaxStartShift and less than half the spacing of the
+  /// start times, until nobody is. 1 m: the robot's and a person's radii (0.3 + 0.25 m) and the
+  /// gap a walker keeps; a robot placed on a person is not a situation a controller can meet.
+  double start_clearance = 1.0;
   /// Throws cbfstl::Error `PREFIX.field = value: rule`.
   void validate(const std::string& prefix = "legs") const;
 };
@@ -55,6 +61,15 @@ struct SceneExtent {
 /// nearest-rank percentile. An empty crowd gives samples = 0 and zeros.
 [[nodiscard]] SceneExtent scene_extent(std::span<const sim::TrackPedestrian> tracks,
                                        double percentile);
+
+/// The most a start time moves to leave the robot's start clear [s].
+inline constexpr double kMaxStartShift = 5.0;
+
+/// The first time t of start, start + 0.1 s, ... up to `latest` at which no person of `tracks`
+/// present at t has its centre within `clearance` of `position`; `start` if every one has.
+[[nodiscard]] double clear_start_time(std::span<const sim::TrackPedestrian> tracks,
+                                      const Eigen::Vector2d& position, double clearance,
+                                      double start, double latest);
 
 /// One leg: a straight segment of length L inside the extent, and the robot's start beside it.
 struct GuidingLeg {

@@ -227,6 +227,10 @@ void bind_scenarios(py::module_& m) {
           "specification", [](const io::Scenario& s) { return s.specification.text; },
           "The specification's text ('' when none).")
       .def_property_readonly(
+          "warnings", [](const io::Scenario& s) { return s.warnings; },
+          "What the loader found valid but probably not meant, one line each "
+          "(FILE:LINE:COL: FIELD.PATH = VALUE: message), as `cbfstl validate` prints them.")
+      .def_property_readonly(
           "settings",
           [](const io::Scenario& s) { return from_json(io::scenario_settings_json(s)); },
           "The effective settings (robot, user, controller, specification.barrier, sim) with "

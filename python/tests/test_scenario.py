@@ -56,6 +56,23 @@ def test_out_dir_writes_the_run_files(tmp_path, source_dir):
     assert "step_time_us" in profiled and np.all(profiled["step_time_us"] >= 0)
 
 
+def test_scenario_warnings_are_the_loaders_lines():
+    # A robot started inside a disc: loaded, with a warning naming the place in the text.
+    text = "\n".join([
+        "world:",
+        "  discs:",
+        "    - {center: [0, 0], radius: 1}",
+        "robot:",
+        "  initial: [0.2, 0, 0]",
+    ])
+    scenario = cbfstl.Scenario.from_yaml(text, name="inside")
+    assert len(scenario.warnings) == 1
+    warning = scenario.warnings[0]
+    assert warning.startswith("inside:5:") and "robot.initial" in warning
+    assert "inside world.discs[0]" in warning
+    assert cbfstl.Scenario.from_yaml("robot:\n  initial: [5, 5, 0]\n").warnings == []
+
+
 def test_scenario_errors_keep_the_loader_message(source_dir):
     with pytest.raises(cbfstl.Error, match=r"^x.yaml:1:25: controller.max_speed = -1: must be"):
         cbfstl.Scenario.from_yaml("controller: {max_speed: -1}\n", name="x.yaml")

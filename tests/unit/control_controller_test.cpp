@@ -12,6 +12,7 @@
 #include "cbfstl/error.hpp"
 #include "cbfstl/model/omni3.hpp"
 #include "cbfstl/model/single_integrator.hpp"
+#include "support/control_fixed_barrier.hpp"
 
 namespace cbfstl::control {
 namespace {
@@ -20,18 +21,7 @@ using ::testing::HasSubstr;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// A provider returning a fixed sample, to pin the row algebra.
-class FixedBarrier final : public cbf::BarrierProvider {
- public:
-  explicit FixedBarrier(cbf::BarrierSample sample) : sample_(sample) {}
-  bool evaluate(const cbf::TermInput&, cbf::BarrierSample& out) noexcept override {
-    out = sample_;
-    return true;
-  }
-
- private:
-  cbf::BarrierSample sample_;
-};
+using test::FixedBarrier;
 
 bool has_active_row(const StepResult& result, ActiveRow::Kind kind,
                     TermKind term = TermKind::kObstacles) {

@@ -8,22 +8,12 @@
 
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/model/single_integrator.hpp"
+#include "support/control_fixed_barrier.hpp"
 
 namespace cbfstl::control {
 namespace {
 
-/// A provider returning a fixed sample.
-class FixedBarrier final : public cbf::BarrierProvider {
- public:
-  explicit FixedBarrier(cbf::BarrierSample sample) : sample_(sample) {}
-  bool evaluate(const cbf::TermInput&, cbf::BarrierSample& out) noexcept override {
-    out = sample_;
-    return true;
-  }
-
- private:
-  cbf::BarrierSample sample_;
-};
+using test::FixedBarrier;
 
 ControllerSettings fallback_settings() {
   ControllerSettings s;

@@ -9,6 +9,7 @@
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/model/omni3.hpp"
 #include "support/control_closed_loop.hpp"
+#include "support/control_drive.hpp"
 
 namespace cbfstl::control {
 namespace {
@@ -37,18 +38,17 @@ Drive drive(HeadingPolicy heading, bool with_user, double seconds) {
   user.position = {-1.2, 0.0};  // behind the robot, in the FOV sector
   user.noise = 0.0;
   std::mt19937 rng(1);
-  Observation obs;
-  StepResult result;
   Drive out;
-  for (int k = 0; k * kPeriod < seconds; ++k) {
-    obs.time = k * kPeriod;
-    obs.state = out.end;
-    if (with_user) obs.user = user.observe();
-    controller.step(obs, result);
-    out.max_fov_slack = std::max(out.max_fov_slack, result.fov_slack);
-    out.end = test::integrate(robot, out.end, result.input, kPeriod);
-    if (with_user) user.advance(out.end, kPeriod, rng);
-  }
+  const test::DriveSettings loop{kPeriod, test::steps_before(seconds, kPeriod)};
+  out.end = test::drive(
+      controller, model::State::Zero(), loop,
+      [&](int, Observation& obs) {
+        if (with_user) obs.user = user.observe();
+      },
+      [&](const StepResult& result, const model::State& next) {
+        out.max_fov_slack = std::max(out.max_fov_slack, result.fov_slack);
+        if (with_user) user.advance(next, kPeriod, rng);
+      });
   return out;
 }
 

@@ -10,7 +10,7 @@
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/error.hpp"
 #include "cbfstl/model/single_integrator.hpp"
-#include "support/control_closed_loop.hpp"
+#include "support/control_drive.hpp"
 
 namespace cbfstl::control {
 namespace {
@@ -50,29 +50,24 @@ Outcome drive(bool liveness, double seconds) {
   const std::vector<cbf::Person> people = standing_pair();
   const double clearance = 0.25 + s.people.robot_radius + s.people.safety_margin;
 
-  Observation obs;
-  obs.people = people;
-  StepResult result;
-  model::State x = model::State::Zero();
   Outcome out;
   bool left_axis = false;
-  for (int k = 0; k * kPeriod < seconds; ++k) {
-    obs.time = k * kPeriod;
-    obs.state = x;
-    controller.step(obs, result);
-    EXPECT_TRUE(result.input.allFinite());
-    if (result.escaping) ++out.escaping_steps;
-    x = test::integrate(robot, x, result.input, kPeriod);
-    for (const cbf::Person& person : people) {
-      out.min_people_margin =
-          std::min(out.min_people_margin, (x.head<2>() - person.position).norm() - clearance);
-    }
-    if (!left_axis && std::abs(x.y()) > 0.05) {
-      left_axis = true;
-      out.first_escape_y = x.y();
-    }
-  }
-  out.final_distance = (x.head<2>() - goal.goal).norm();
+  const test::DriveSettings loop{kPeriod, test::steps_before(seconds, kPeriod)};
+  const model::State end = test::drive(
+      controller, model::State::Zero(), loop, [&](int, Observation& obs) { obs.people = people; },
+      [&](const StepResult& result, const model::State& x) {
+        EXPECT_TRUE(result.input.allFinite());
+        if (result.escaping) ++out.escaping_steps;
+        for (const cbf::Person& person : people) {
+          out.min_people_margin =
+              std::min(out.min_people_margin, (x.head<2>() - person.position).norm() - clearance);
+        }
+        if (!left_axis && std::abs(x.y()) > 0.05) {
+          left_axis = true;
+          out.first_escape_y = x.y();
+        }
+      });
+  out.final_distance = (end.head<2>() - goal.goal).norm();
   return out;
 }
 

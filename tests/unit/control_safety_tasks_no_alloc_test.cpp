@@ -7,11 +7,8 @@
 
 #include "allocation_counter.hpp"
 #include "cbfstl/control/controller.hpp"
-#include "cbfstl/model/single_integrator.hpp"
-#include "cbfstl/sim/spec_barrier.hpp"
-#include "cbfstl/stl/barrier.hpp"
-#include "cbfstl/stl/parser.hpp"
 #include "cbfstl/stl/vocabulary.hpp"
+#include "support/control_spec_controller.hpp"
 
 using cbfstl::testing::AllocationCounter;
 
@@ -30,18 +27,13 @@ TEST(SafetyTasksNoAlloc, StepsWithHardSafetyRowsDoNotAllocate) {
   places.add_place("A", stl::Place{Eigen::Vector2d(2.0, 0.0), std::nullopt});
   places.add_place("C", stl::Place{Eigen::Vector2d(-1.0, 1.0), std::nullopt});
   places.add_region("Corridor", stl::Region{{{-1.0, -1.0}, {6.0, -1.0}, {6.0, 1.0}, {-1.0, 1.0}}});
-  stl::SpecificationBarrier barrier(stl::parse_specification(
+  test::SpecController spec(test::compile_specification(
       "eventually[0,12] (dist(robot, A) < 0.3) and always (in(robot, Corridor) < 5) "
       "and always (dist(robot, C) > 0.5)",
       places));
-  ASSERT_EQ(barrier.hard_tasks().size(), 2u);
-  sim::SpecBarrier provider(barrier);
-  const model::SingleIntegrator robot;
-  ControllerSettings settings;
-  settings.enable_fov = false;
-  settings.sampling_period = 0.02;
-  Controller controller(robot, {}, settings);
-  controller.set_stl_barrier(&provider);
+  ASSERT_EQ(spec.barrier().hard_tasks().size(), 2u);
+  Controller& controller = spec.controller();
+  const model::RobotModel& robot = controller.model();
   // People closing in from both sides now and then, so that the fallback runs too.
   std::array<cbf::Person, 2> crowd{};
   model::State x = model::State::Zero();

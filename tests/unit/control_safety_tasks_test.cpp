@@ -8,10 +8,10 @@
 
 #include "cbfstl/control/controller.hpp"
 #include "cbfstl/model/single_integrator.hpp"
-#include "cbfstl/sim/spec_barrier.hpp"
 #include "cbfstl/stl/barrier.hpp"
-#include "cbfstl/stl/parser.hpp"
 #include "cbfstl/stl/vocabulary.hpp"
+#include "support/control_drive.hpp"
+#include "support/control_spec_controller.hpp"
 
 namespace cbfstl::control {
 namespace {
@@ -31,9 +31,7 @@ const stl::Vocabulary& vocabulary() {
 
 stl::SpecificationBarrier compile(const std::string& text,
                                   stl::HardSafety rule = stl::HardSafety::kAuto) {
-  stl::BarrierSettings settings;
-  settings.hard_safety = rule;
-  return stl::SpecificationBarrier(stl::parse_specification(text, vocabulary()), settings);
+  return test::compile_specification(text, vocabulary(), rule);
 }
 
 bool only_task_hard(const std::string& text) {
@@ -98,29 +96,20 @@ struct LoopRun {
 
 // The single integrator at 50 Hz pulled by the reach task of `text` from the origin.
 LoopRun run(const std::string& text, stl::HardSafety rule, double duration) {
-  stl::SpecificationBarrier barrier = compile(text, rule);
-  sim::SpecBarrier provider(barrier);
-  const model::SingleIntegrator robot;
-  ControllerSettings settings;
-  settings.enable_fov = false;
-  settings.sampling_period = 0.02;
-  Controller controller(robot, {}, settings);
-  controller.set_stl_barrier(&provider);
+  test::SpecController spec(compile(text, rule));
   const stl::Region& region = *vocabulary().find_region("WetFloor");
   LoopRun out;
-  model::State x = model::State::Zero();
-  StepResult result;
-  for (int k = 0; k * 0.02 <= duration; ++k) {
-    Observation obs;
-    obs.time = k * 0.02;
-    obs.state = x;
-    controller.step(obs, result);
-    out.hard_rows += result.term(TermKind::kSafetyTasks).rows > 0 ? 1 : 0;
-    out.relaxed += result.relaxed_safety_task >= 0 ? 1 : 0;
-    x = robot.integrate(x, result.input, 0.02);
-    out.deepest = std::max(out.deepest, stl::signed_distance(region, x.head<2>()));
-  }
-  out.end = x.head<2>();
+  const double period = test::kSpecControllerPeriod;
+  const test::DriveSettings loop{period, test::steps_through(duration, period),
+                                 test::Plant::kModel};
+  const model::State end =
+      test::drive(spec.controller(), model::State::Zero(), loop, {},
+                  [&](const StepResult& result, const model::State& x) {
+                    out.hard_rows += result.term(TermKind::kSafetyTasks).rows > 0 ? 1 : 0;
+                    out.relaxed += result.relaxed_safety_task >= 0 ? 1 : 0;
+                    out.deepest = std::max(out.deepest, stl::signed_distance(region, x.head<2>()));
+                  });
+  out.end = end.head<2>();
   return out;
 }
 

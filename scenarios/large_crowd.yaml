@@ -29,7 +29,8 @@ robot:
   initial: ChargePose
 
 user:
-  initial: [2, 12, 0 deg]
+  # No `initial`: the user starts in its slot, 1.2 m behind the robot and inside the FOV
+  # sector, so that it is in view from its detection at t = 0 (docs/scenario.md, `user`).
   follower: {preferred_distance: 1.2, slot_bearing: 180 deg, max_speed: 1.3}
   detection: {range: 3}
 

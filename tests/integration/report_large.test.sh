@@ -13,8 +13,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 started=$(date +%s.%N)
 code=0
-# The crowd walks through the robot now and then (scripted pedestrians do not avoid it), so
-# the run does not pass (exit 1); it must still write everything.
+# Whether the run passes is integration.io_shipped_scenarios' to check (exit 1 is a failed
+# verdict); here it must write everything.
 "$cbfstl" run "$source_dir/scenarios/large_crowd.yaml" --out "$work/run" >"$work/run.txt" 2>&1 ||
   code=$?
 [ "$code" -le 1 ] || { cat "$work/run.txt"; fail "cbfstl run exited $code"; }

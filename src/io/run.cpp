@@ -172,6 +172,7 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
 
   SummaryInput input;
   input.scenario = scenario.name;
+  input.expect = scenario.expect;
   input.seed = runner_settings.seed;
   for (const auto& [name, model] : kPedestrianModelNames) {
     if (model == scenario.crowd_motion.model) input.pedestrian_model = name;

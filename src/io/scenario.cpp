@@ -200,9 +200,9 @@ YAML::Node resolve_extends(YamlContext& context, const YAML::Node& root,
   if (!parent.IsMap() && !(parent.IsNull() || !parent.IsDefined())) {
     context.fail(extends, "extends", "the extended file is not a map of keys");
   }
-  // A variant is a run of its own: its name and description are not inherited.
-  const YAML::Node inherited =
-      parent.IsMap() ? without(parent, {"name", "description"}) : YAML::Node(YAML::NodeType::Map);
+  // A variant is a run of its own: its name, description and expectation are not inherited.
+  const YAML::Node inherited = parent.IsMap() ? without(parent, {"name", "description", "expect"})
+                                              : YAML::Node(YAML::NodeType::Map);
   return merge_documents(inherited, without(root, {"extends"}));
 }
 
@@ -217,6 +217,7 @@ Scenario read_scenario(YamlContext& context, const YAML::Node& document,
   if (description.IsDefined()) {
     scenario.description = read_string(context, description, "description");
   }
+  read_expectation(context, root.get("expect"), scenario);
   // Order matters: places before the poses that name them and the specification that uses
   // them; the specification before the metrics that name its tasks.
   read_world(context, root.get("world"), scenario);

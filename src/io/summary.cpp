@@ -179,6 +179,7 @@ RunSummary summarize_run(const SummaryInput& input, std::span<const sim::TraceRe
                          const sim::Metrics& metrics) {
   RunSummary s;
   s.scenario = input.scenario;
+  s.expect = input.expect;
   s.seed = input.seed;
   s.pedestrian_model = input.pedestrian_model;
   s.duration_s = trace.empty() ? 0.0 : trace.back().time - trace.front().time;
@@ -259,6 +260,11 @@ nlohmann::ordered_json summary_document(const RunSummary& s) {
   j["seed"] = s.seed;
   j["cbfstl_version"] = s.version;
   j["passed"] = passed(s);
+  Json expect;
+  expect["outcome"] = std::string(to_string(s.expect.outcome));
+  expect["reason"] = s.expect.reason;
+  expect["met"] = s.expect.met_by(passed(s));
+  j["expect"] = std::move(expect);
   j["steps"] = m.steps;
   j["duration_s"] = number(s.duration_s);
 
@@ -352,6 +358,16 @@ std::string summary_text(const RunSummary& s) {
     text += "FAILED (";
     for (std::size_t i = 0; i < failures.size(); ++i) text += (i > 0 ? ", " : "") + failures[i];
     text += ")\n";
+  }
+  if (s.expect.outcome != ExpectedOutcome::kPass) {
+    // Labelled in the file: say so beside the verdict, so that a failure meant to happen (or
+    // a stress run's) does not read as a regression.
+    const bool met = s.expect.met_by(passed(s));
+    text += "  expected: " + std::string(to_string(s.expect.outcome)) +
+            (s.expect.outcome == ExpectedOutcome::kStress ? ""
+             : met                                        ? " (met)"
+                                                          : " (NOT met)") +
+            ": " + s.expect.reason + "\n";
   }
 
   if (s.specification.empty()) {

@@ -25,6 +25,9 @@ void read_specification(YamlContext& context, const YAML::Node& node, Scenario& 
 /// runs after read_specification.
 void read_metrics(YamlContext& context, const YAML::Node& node, Scenario& scenario);
 
+/// `expect:` into scenario.expect; an outcome other than pass needs a reason.
+void read_expectation(YamlContext& context, const YAML::Node& node, Scenario& scenario);
+
 /// Warnings about a whole loaded scenario (context.warn), for what is valid but probably not
 /// meant: the robot starting in an obstacle or on the user, track files whose people are
 /// never present during the run, a sampled-data margin shorter than the hold period.

@@ -127,10 +127,10 @@ TEST_F(IoSummary, SummaryJsonHasEveryKeyInAFixedOrder) {
   const auto j = nlohmann::ordered_json::parse(summary_json(summary()));
   std::vector<std::string> keys;
   for (const auto& [key, value] : j.items()) keys.push_back(key);
-  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "cbfstl_version", "passed", "steps",
-                                            "duration_s", "pedestrians", "stl", "safety", "speed",
-                                            "fov", "controller", "navigation", "contacts",
-                                            "proxemics", "user"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "cbfstl_version", "passed",
+                                            "expect", "steps", "duration_s", "pedestrians", "stl",
+                                            "safety", "speed", "fov", "controller", "navigation",
+                                            "contacts", "proxemics", "user"}));
   EXPECT_EQ(j["scenario"], "corridor");
   EXPECT_EQ(j["seed"], 7);
   EXPECT_EQ(j["cbfstl_version"], std::string(kVersion));
@@ -460,6 +460,29 @@ TEST_F(IoSummary, TheTerminalTextGivesTheVerdictAndTheNumbers) {
   EXPECT_EQ(summary_text(s).substr(0, summary_text(s).find('\n')),
             "scenario corridor (seed 7): FAILED (specification not satisfied, 2 collision "
             "steps, speed over the cap, 3 failed steps)");
+}
+
+TEST_F(IoSummary, AScenariosLabelIsKeptAndPrintedUnderTheVerdict) {
+  RunSummary s = summary();
+  auto j = nlohmann::ordered_json::parse(summary_json(s));
+  EXPECT_EQ(j["expect"]["outcome"], "pass");
+  EXPECT_EQ(j["expect"]["met"], true);
+  EXPECT_EQ(summary_text(s).find("expected:"), std::string::npos) << "nothing to say for a pass";
+
+  s.expect = {ExpectedOutcome::kFail, "a counter-example"};
+  j = nlohmann::ordered_json::parse(summary_json(s));
+  EXPECT_EQ(j["expect"]["outcome"], "fail");
+  EXPECT_EQ(j["expect"]["reason"], "a counter-example");
+  EXPECT_EQ(j["expect"]["met"], false);  // it passed
+  EXPECT_EQ(j["passed"], true) << "the label changes no verdict";
+  const std::string text = summary_text(s);
+  const std::size_t second = text.find('\n') + 1;
+  EXPECT_EQ(text.substr(second, text.find('\n', second) - second),
+            "  expected: fail (NOT met): a counter-example");
+  s.metrics.collision_steps = 1;
+  EXPECT_NE(summary_text(s).find("  expected: fail (met): a counter-example\n"), std::string::npos);
+  s.expect.outcome = ExpectedOutcome::kStress;
+  EXPECT_NE(summary_text(s).find("  expected: stress: a counter-example\n"), std::string::npos);
 }
 
 TEST_F(IoSummary, WriteSummaryJsonWritesTheSameText) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cbfstl/control/settings.hpp"
+#include "cbfstl/io/expectation.hpp"
 #include "cbfstl/io/guiding_phase.hpp"
 #include "cbfstl/io/tracks.hpp"
 #include "cbfstl/model/omni3.hpp"
@@ -94,6 +95,7 @@ struct SpecificationSpec {
 struct Scenario {
   std::string name;         ///< `name:`, default the file stem
   std::string description;  ///< `description:`
+  Expectation expect;       ///< `expect:` (not inherited through extends)
   /// The file it was loaded from (empty for load_scenario_text).
   std::filesystem::path source;
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cbfstl/io/expectation.hpp"
 #include "cbfstl/io/trace_csv_writer.hpp"
 #include "cbfstl/sim/metrics.hpp"
 #include "cbfstl/sim/trace.hpp"
@@ -33,6 +34,7 @@ struct SummaryTask {
 /// What the summary needs besides the trace and the metrics.
 struct SummaryInput {
   std::string scenario;  ///< the scenario's name
+  Expectation expect;    ///< what the scenario is meant to show (`expect:`)
   std::uint32_t seed = 0;
   /// How the pedestrians moved: the scenario's `pedestrians.model` (kPedestrianModelNames).
   std::string pedestrian_model = "replay";
@@ -77,6 +79,7 @@ struct TaskSummary {
 
 struct RunSummary {
   std::string scenario;
+  Expectation expect;  ///< SummaryInput::expect
   std::uint32_t seed = 0;
   std::string pedestrian_model = "replay";  ///< SummaryInput::pedestrian_model
   std::string version{kVersion};            ///< cbfstl's version

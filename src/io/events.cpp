@@ -4,9 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
 
 #include "cbfstl/io/atomic_file.hpp"
-#include "cbfstl/sim/clearance.hpp"
 #include "cbfstl/sim/contacts.hpp"
 #include "io/json_text.hpp"
 #include "io/task_entries.hpp"
@@ -24,6 +25,26 @@ struct TaskState {
 };
 
 Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+// A text detail, or null (a NaN number) where it does not apply.
+EventDetail text_or_null(std::string key, const std::string& text) {
+  if (text.empty()) return {std::move(key), kNaN};
+  return {std::move(key), text};
+}
+
+std::vector<EventDetail> collision_details(const sim::Contact& c) {
+  return {{"with", std::string(sim::to_string(c.with))},
+          {"person", c.person >= 0 ? static_cast<double>(c.person) : kNaN},
+          text_or_null("obstacle", c.obstacle),
+          {"class", std::string(sim::to_string(c.cause))},
+          {"clearance_m", c.onset_clearance},
+          {"min_clearance_m", c.min_clearance},
+          {"robot_speed_mps", c.robot_speed},
+          {"status", std::string(control::to_string(c.status))},
+          {"end_s", c.end_time()},
+          {"duration_s", c.duration},
+          {"steps", static_cast<double>(c.steps)}};
+}
 
 }  // namespace
 
@@ -72,9 +93,8 @@ std::vector<Event> extract_events(std::span<const sim::TraceRecord> trace,
   double relaxed_since = 0.0;
   bool escaping = false;
   double escaping_since = 0.0;
-  bool colliding = false;
-  // The contacts give each collision its class; the clearance is sim::step_clearance, as in the
-  // metrics.
+  // One collision event per contact, as the metrics count them (sim::find_contacts): contacts
+  // with different things that overlap in time each get theirs.
   const sim::ContactMetrics contacts = sim::find_contacts(trace, world, people, settings);
   std::size_t next_contact = 0;
 
@@ -155,34 +175,11 @@ std::vector<Event> extract_events(std::span<const sim::TraceRecord> trace,
           {{"task", task_names[relaxed_task]}, {"violation", r.safety_task_violation}});
     }
 
-    const sim::StepClearance clearance = sim::step_clearance(
-        r, world, people != nullptr ? people->step(k) : std::span<const sim::PedestrianSample>{},
-        settings.robot_radius, settings.user_radius);
-    const bool colliding_now = clearance.min() < 0.0;
-    if (colliding_now && !colliding) {
-      // Nothing was in contact the record before, so the nearest thing's contact starts here.
-      const sim::ClearanceTo with = clearance.nearest();
-      const int person = with == sim::ClearanceTo::kPedestrian ? clearance.nearest_pedestrian : -1;
-      while (next_contact < contacts.contacts.size() &&
-             contacts.contacts[next_contact].start_step < static_cast<int>(k)) {
-        ++next_contact;
-      }
-      std::string cause;
-      for (std::size_t c = next_contact;
-           c < contacts.contacts.size() && contacts.contacts[c].start_step == static_cast<int>(k);
-           ++c) {
-        const sim::Contact& contact = contacts.contacts[c];
-        if (contact.with == with && contact.person == person) {
-          cause = std::string(sim::to_string(contact.cause));
-        }
-      }
-      add(EventKind::kCollisionStarted,
-          {{"with", std::string(sim::to_string(with))},
-           {"clearance_m", clearance.min()},
-           {"class", std::move(cause)},
-           {"person", person >= 0 ? static_cast<double>(person) : kNaN}});
+    for (; next_contact < contacts.contacts.size() &&
+           contacts.contacts[next_contact].start_step == static_cast<int>(k);
+         ++next_contact) {
+      add(EventKind::kCollisionStarted, collision_details(contacts.contacts[next_contact]));
     }
-    colliding = colliding_now;
   }
   return events;
 }

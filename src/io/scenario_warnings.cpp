@@ -33,49 +33,25 @@ YAML::Node first_recorded(const YamlContext& context, std::initializer_list<std:
   return YAML::Node(YAML::NodeType::Undefined);
 }
 
-struct NearestObstacle {
-  double distance = kInf;  // signed, to its surface [m]
-  std::string name;
-};
-
-NearestObstacle nearest_obstacle(const cbf::StaticObstacles& o, const Eigen::Vector2d& p) {
-  NearestObstacle nearest;
-  const auto consider = [&](double d, const std::string& name) {
-    if (d < nearest.distance) nearest = {d, name};
-  };
-  for (std::size_t i = 0; i < o.discs.size(); ++i) {
-    consider(cbf::signed_distance(p, o.discs[i]).distance,
-             "world.discs[" + std::to_string(i) + "]");
-  }
-  // The world keeps walls as their segments: the wall's own index is not known here.
-  for (const cbf::Segment& segment : o.segments) {
-    consider(cbf::signed_distance(p, segment).distance, "a wall (world.walls)");
-  }
-  for (std::size_t i = 0; i < o.polygons.size(); ++i) {
-    consider(cbf::signed_distance(p, o.polygons[i]).distance,
-             "world.polygons[" + std::to_string(i) + "]");
-  }
-  return nearest;
-}
-
 void warn_robot_start(YamlContext& context, const Scenario& scenario) {
   const Eigen::Vector2d p = scenario.robot.initial.head<2>();
   const YAML::Node at = first_recorded(context, {"robot.initial", "robot"});
   const cbf::ObstacleTermSettings& rows = scenario.controller.obstacles;
-  const NearestObstacle nearest = nearest_obstacle(scenario.world.obstacles(), p);
+  const sim::World::NearestObstacle nearest = scenario.world.nearest_obstacle(p);
+  const std::string name = nearest.index >= 0 ? scenario.world.obstacle_name(nearest.index) : "";
   const std::string value = format_point(p);
   if (nearest.distance < 0.0) {
-    context.warn(at, "robot.initial", value,
-                 "the robot starts with its centre inside " + nearest.name +
-                     ": the run starts in collision");
+    context.warn(
+        at, "robot.initial", value,
+        "the robot starts with its centre inside " + name + ": the run starts in collision");
   } else if (nearest.distance < rows.robot_radius) {
     context.warn(at, "robot.initial", value,
-                 "the robot starts " + format_number(nearest.distance) + " m from " + nearest.name +
+                 "the robot starts " + format_number(nearest.distance) + " m from " + name +
                      ", less than its radius " + format_number(rows.robot_radius) +
                      " m (controller.obstacles.robot_radius): the run starts in collision");
   } else if (nearest.distance < rows.robot_radius + rows.safety_margin) {
     context.warn(at, "robot.initial", value,
-                 "the robot starts " + format_number(nearest.distance) + " m from " + nearest.name +
+                 "the robot starts " + format_number(nearest.distance) + " m from " + name +
                      ", within its radius + safety margin " +
                      format_number(rows.robot_radius + rows.safety_margin) +
                      " m (controller.obstacles): the obstacle barrier starts negative and the "

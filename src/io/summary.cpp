@@ -108,6 +108,7 @@ Json contacts_json(const sim::ContactMetrics& c) {
     Json o;
     o["with"] = std::string(sim::to_string(contact.with));
     o["person"] = contact.person >= 0 ? Json(contact.person) : Json(nullptr);
+    o["obstacle"] = contact.obstacle.empty() ? Json(nullptr) : Json(contact.obstacle);
     o["class"] = std::string(sim::to_string(contact.cause));
     o["start_s"] = number(contact.start_time);
     o["duration_s"] = number(contact.duration);

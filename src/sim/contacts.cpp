@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "sim/record_time.hpp"
 
@@ -26,19 +28,20 @@ class ContactTracker {
       : trace_(trace), settings_(settings), out_(out) {}
 
   // One record's clearance to one thing. `present_before`: it was in the scene at record k - 1;
-  // `p_other`: its centre at k (unused for obstacles).
-  void update(int& open, std::size_t k, ClearanceTo with, int person, double clearance,
-              bool present_before, const Eigen::Vector2d& p_other, const Eigen::Vector2d& v_other) {
+  // `p_other`: its centre at k (unused for obstacles). Returns the contact it starts, if any.
+  Contact* update(int& open, std::size_t k, ClearanceTo with, int person, double clearance,
+                  bool present_before, const Eigen::Vector2d& p_other,
+                  const Eigen::Vector2d& v_other) {
     if (!(clearance < 0.0)) {
       open = -1;
-      return;
+      return nullptr;
     }
     if (open >= 0) {
       Contact& c = out_.contacts[static_cast<std::size_t>(open)];
       ++c.steps;
       c.duration += internal::record_duration(trace_, k);
       c.min_clearance = std::min(c.min_clearance, clearance);
-      return;
+      return nullptr;
     }
     // The onset: the step that led into it is record k - 1's (the first record's own at 0).
     const TraceRecord& before = trace_[k > 0 ? k - 1 : 0];
@@ -68,7 +71,8 @@ class ContactTracker {
                                                            : ContactCause::kRobotMovedInto;
     }
     open = static_cast<int>(out_.contacts.size());
-    out_.contacts.push_back(c);
+    out_.contacts.push_back(std::move(c));
+    return &out_.contacts.back();
   }
 
  private:
@@ -111,7 +115,7 @@ ContactMetrics find_contacts(std::span<const TraceRecord> trace, const World& wo
   ContactTracker tracker(trace, settings, out);
   const std::size_t num_people =
       people != nullptr ? static_cast<std::size_t>(people->num_people()) : 0;
-  int open_obstacle = -1;
+  std::vector<int> open_obstacle(static_cast<std::size_t>(world.num_obstacles()), -1);
   int open_user = -1;
   std::vector<int> open_person(num_people, -1);
 
@@ -121,8 +125,16 @@ ContactMetrics find_contacts(std::span<const TraceRecord> trace, const World& wo
         people != nullptr ? people->step(k) : std::span<const PedestrianSample>{};
     const StepClearance c =
         step_clearance(r, world, now, settings.robot_radius, settings.user_radius);
-    tracker.update(open_obstacle, k, ClearanceTo::kObstacle, -1, c.obstacle, true, {}, {});
     const Eigen::Vector2d p = r.robot.head<2>();
+    // Each obstacle on its own, so that touching two at once (a crate against a wall) is two
+    // contacts; the one step_clearance found nearest is the same number as here.
+    for (std::size_t i = 0; i < open_obstacle.size(); ++i) {
+      const int index = static_cast<int>(i);
+      const double clearance = world.distance_to_obstacle(index, p) - settings.robot_radius;
+      Contact* started =
+          tracker.update(open_obstacle[i], k, ClearanceTo::kObstacle, -1, clearance, true, {}, {});
+      if (started != nullptr) started->obstacle = world.obstacle_name(index);
+    }
     for (std::size_t i = 0; i < num_people; ++i) {
       const PedestrianSample& sample = now[i];
       const double clearance = sample.present

@@ -83,7 +83,7 @@ void World::add_disc(const cbf::Disc& disc) {
 }
 
 void World::add_wall(std::span<const Eigen::Vector2d> polyline) {
-  const std::string field = "world.walls[" + std::to_string(num_walls_) + "]";
+  const std::string field = "world.walls[" + std::to_string(wall_ends_.size()) + "]";
   require_count(field, polyline.size(), 2, "points");
   for (std::size_t i = 0; i < polyline.size(); ++i) {
     require_finite(field + "[" + std::to_string(i) + "]", polyline[i]);
@@ -93,7 +93,7 @@ void World::add_wall(std::span<const Eigen::Vector2d> polyline) {
   for (std::size_t i = 1; i < polyline.size(); ++i) {
     obstacles_.segments.push_back(cbf::Segment{polyline[i - 1], polyline[i]});
   }
-  ++num_walls_;
+  wall_ends_.push_back(obstacles_.segments.size());
 }
 
 void World::add_polygon(cbf::ConvexPolygon polygon) {
@@ -157,17 +157,45 @@ std::vector<std::string> World::place_names() const { return keys(places_); }
 std::vector<std::string> World::region_names() const { return keys(regions_); }
 
 double World::distance_to_obstacles(const Eigen::Vector2d& p) const noexcept {
-  double d = std::numeric_limits<double>::infinity();
-  for (const cbf::Disc& disc : obstacles_.discs) {
-    d = std::min(d, cbf::signed_distance(p, disc).distance);
+  return nearest_obstacle(p).distance;
+}
+
+int World::num_obstacles() const noexcept {
+  return static_cast<int>(obstacles_.discs.size() + wall_ends_.size() + obstacles_.polygons.size());
+}
+
+std::string World::obstacle_name(int i) const {
+  auto k = static_cast<std::size_t>(i);
+  if (k < obstacles_.discs.size()) return "world.discs[" + std::to_string(k) + "]";
+  k -= obstacles_.discs.size();
+  if (k < wall_ends_.size()) return "world.walls[" + std::to_string(k) + "]";
+  k -= wall_ends_.size();
+  return "world.polygons[" + std::to_string(k) + "]";
+}
+
+double World::distance_to_obstacle(int i, const Eigen::Vector2d& p) const noexcept {
+  auto k = static_cast<std::size_t>(i);
+  if (k < obstacles_.discs.size()) return cbf::signed_distance(p, obstacles_.discs[k]).distance;
+  k -= obstacles_.discs.size();
+  if (k < wall_ends_.size()) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t s = k == 0 ? 0 : wall_ends_[k - 1]; s < wall_ends_[k]; ++s) {
+      d = std::min(d, cbf::signed_distance(p, obstacles_.segments[s]).distance);
+    }
+    return d;
   }
-  for (const cbf::Segment& segment : obstacles_.segments) {
-    d = std::min(d, cbf::signed_distance(p, segment).distance);
+  k -= wall_ends_.size();
+  return cbf::signed_distance(p, obstacles_.polygons[k]).distance;
+}
+
+World::NearestObstacle World::nearest_obstacle(const Eigen::Vector2d& p) const noexcept {
+  // Strictly nearer replaces: on a tie the first in obstacle order.
+  NearestObstacle nearest;
+  for (int i = 0; i < num_obstacles(); ++i) {
+    const double d = distance_to_obstacle(i, p);
+    if (d < nearest.distance) nearest = {i, d};
   }
-  for (const cbf::ConvexPolygon& polygon : obstacles_.polygons) {
-    d = std::min(d, cbf::signed_distance(p, polygon).distance);
-  }
-  return d;
+  return nearest;
 }
 
 }  // namespace cbfstl::sim

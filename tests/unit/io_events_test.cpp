@@ -208,6 +208,55 @@ TEST(IoEvents, CollisionsWithPedestriansAndTheUserUseTheRadii) {
   EXPECT_DOUBLE_EQ(number(events[0], "clearance_m"), 0.6 - 0.75);
 }
 
+TEST(IoEvents, AnObstacleContactDuringAPedestrianContactGetsItsOwnEvent) {
+  // The robot drives along +x at 0.5 m/s with pedestrian 0 (radius 0.25) pressed against it
+  // from behind (centres 0.5 m apart: clearance -0.05) from record 1 on, and into a crate
+  // (disc 0, radius 0.5) at (2.02, 0): clearance 2.02 - 0.05 k - 0.8 < 0 from record 25.
+  sim::World world;
+  world.add_disc({Eigen::Vector2d(2.02, 0.0), 0.5});
+  sim::Trace trace = quiet_trace(30);
+  sim::CrowdRecord people(1, trace.size());
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    sim::TraceRecord& r = trace[k];
+    const double x = 0.5 * r.time;
+    r.robot = model::State(x, 0.0, 0.0);
+    r.twist = model::Twist(0.5, 0.0, 0.0);
+    r.planar_speed = 0.5;
+    r.user_position = {x, 5.0};
+    people.step(k)[0] = {k >= 1, {{x - 0.5, 0.0}, {0.5, 0.0}, 0.25}};
+  }
+  const auto events = extract_events(trace, kTasks, world, &people);
+  ASSERT_EQ(kinds(events),
+            (std::vector<EventKind>{EventKind::kCollisionStarted, EventKind::kCollisionStarted}));
+  const Event& person = events[0];
+  EXPECT_EQ(person.step, 1);
+  EXPECT_EQ(text(person, "with"), "pedestrian");
+  EXPECT_EQ(number(person, "person"), 0.0);
+  EXPECT_TRUE(std::isnan(number(person, "obstacle")));  // null in events.json
+  EXPECT_EQ(text(person, "class"), "appeared_on_robot");
+  EXPECT_EQ(number(person, "steps"), 29.0);  // to the end of the run
+  EXPECT_NEAR(number(person, "end_s"), trace.back().time, 1e-12);
+
+  const Event& crate = events[1];
+  EXPECT_EQ(crate.step, 25);  // while the pedestrian's contact is open
+  EXPECT_EQ(text(crate, "with"), "obstacle");
+  EXPECT_EQ(text(crate, "obstacle"), "world.discs[0]");
+  EXPECT_TRUE(std::isnan(number(crate, "person")));
+  EXPECT_EQ(text(crate, "class"), "robot_moved_into");
+  EXPECT_EQ(number(crate, "robot_speed_mps"), 0.5);
+  EXPECT_EQ(text(crate, "status"), "solved");
+  EXPECT_NEAR(number(crate, "clearance_m"), 2.02 - 1.25 - 0.8, 1e-12);
+  EXPECT_NEAR(number(crate, "min_clearance_m"), 2.02 - 1.45 - 0.8, 1e-12);
+  EXPECT_EQ(number(crate, "steps"), 5.0);
+  EXPECT_NEAR(number(crate, "duration_s"), 0.4, 1e-12);  // the last record lasts 0
+  EXPECT_NEAR(number(crate, "end_s"), 2.9, 1e-12);
+
+  // The events are the metrics' contacts, one for one.
+  const sim::Metrics metrics = sim::compute_metrics(trace, world, &people);
+  ASSERT_EQ(metrics.contacts.contacts.size(), events.size());
+  EXPECT_EQ(metrics.contacts.obstacle, 1);
+}
+
 TEST(IoEvents, CollisionsCarryTheContactsClassAndPerson) {
   // The robot stands at (0, 0) for 2 s; pedestrian 1 walks into it from (0, 2) at 1 m/s
   // (contact from record 15, when the gap 2 - 0.1 k drops below 0.25 + 0.3) and leaves at

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <vector>
 
 #include "cbfstl/sim/contacts.hpp"
 
@@ -162,6 +163,45 @@ TEST(Contacts, ObstacleAndUserContactsAreCountedApart) {
   EXPECT_EQ(c.user, 1);
   EXPECT_EQ(c.pedestrian_by_cause, (std::array<int, kNumContactCauses>{}));
   EXPECT_EQ(c.robot_caused, 1);  // the obstacle
+}
+
+// An L-shaped wall (wall 0: y = -0.5 for x <= 0.5, then x = 0.5 upwards) and a crate (disc 0,
+// radius 0.3) at (-0.5, 0.2). The robot (radius 0.3) touches the wall from record 1 to 3,
+// round the wall's corner at record 2, and the crate at record 3 while still on the wall.
+struct WallAndCrate {
+  World world;
+  Trace trace = standing_robot(5);
+  WallAndCrate() {
+    world.add_disc({{-0.5, 0.2}, 0.3});
+    const std::vector<Eigen::Vector2d> wall{{-2.0, -0.5}, {0.5, -0.5}, {0.5, 2.0}};
+    world.add_wall(wall);
+    trace[0].robot = model::State(-1.5, 1.5, 0.0);    // clear of both
+    trace[1].robot = model::State(-1.0, -0.3, 0.0);   // wall 0.2 - 0.3; crate 0.71 - 0.6
+    trace[2].robot = model::State(0.3, -0.3, 0.0);    // both wall segments 0.2 - 0.3
+    trace[3].robot = model::State(-0.5, -0.25, 0.0);  // wall 0.25 - 0.3; crate 0.45 - 0.6
+    trace[4].robot = model::State(-1.5, 1.5, 0.0);
+  }
+};
+
+TEST(Contacts, EachObstacleIsItsOwnContactNamedAsInTheScenario) {
+  const WallAndCrate scene;
+  const ContactMetrics c = find_contacts(scene.trace, scene.world, nullptr, {});
+  ASSERT_EQ(c.contacts.size(), 2u);
+  const Contact& wall = c.contacts[0];
+  EXPECT_EQ(wall.with, ClearanceTo::kObstacle);
+  EXPECT_EQ(wall.obstacle, "world.walls[0]");
+  EXPECT_EQ(wall.start_step, 1);
+  EXPECT_EQ(wall.steps, 3);  // one wall, one contact, round its corner too
+  EXPECT_NEAR(wall.min_clearance, -0.1, 1e-12);
+  EXPECT_NEAR(wall.end_time(), 0.4, 1e-12);  // its last record's step ends at record 4
+  const Contact& crate = c.contacts[1];
+  EXPECT_EQ(crate.obstacle, "world.discs[0]");
+  EXPECT_EQ(crate.start_step, 3);  // while the wall's contact is still open
+  EXPECT_EQ(crate.steps, 1);
+  EXPECT_NEAR(crate.onset_clearance, 0.45 - 0.3 - 0.3, 1e-12);
+  EXPECT_EQ(crate.person, -1);
+  EXPECT_EQ(c.obstacle, 2);
+  EXPECT_EQ(c.robot_caused, 2);
 }
 
 TEST(Contacts, AContactThatEndsAndStartsAgainIsTwoContacts) {

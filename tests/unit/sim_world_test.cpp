@@ -59,6 +59,31 @@ TEST(World, DiscsAndPolygons) {
   EXPECT_NEAR(world.distance_to_obstacles({3.0, 0.0}), 1.0, 1e-12);   // the disc is 1 m away
 }
 
+TEST(World, ObstaclesOneByOneInTheScenariosOrderAndNames) {
+  World world;
+  world.add_polygon({{{2.0, 2.0}, {3.0, 2.0}, {3.0, 3.0}}});
+  const std::vector<Eigen::Vector2d> l_wall{{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}};
+  world.add_wall(l_wall);
+  world.add_disc({{0.0, 0.5}, 0.25});
+  const std::vector<Eigen::Vector2d> short_wall{{5.0, 0.0}, {5.0, 1.0}};
+  world.add_wall(short_wall);
+  ASSERT_EQ(world.num_obstacles(), 4);
+  // Discs, then walls (each polyline whole), then polygons, whatever the order of adding.
+  EXPECT_EQ(world.obstacle_name(0), "world.discs[0]");
+  EXPECT_EQ(world.obstacle_name(1), "world.walls[0]");
+  EXPECT_EQ(world.obstacle_name(2), "world.walls[1]");
+  EXPECT_EQ(world.obstacle_name(3), "world.polygons[0]");
+  const Eigen::Vector2d p(0.5, 0.0);
+  EXPECT_NEAR(world.distance_to_obstacle(0, p), std::sqrt(0.5) - 0.25, 1e-12);
+  EXPECT_NEAR(world.distance_to_obstacle(1, p), 0.5, 1e-12);  // the wall's nearer segment
+  EXPECT_NEAR(world.distance_to_obstacle(2, p), 4.5, 1e-12);
+  EXPECT_NEAR(world.distance_to_obstacle(3, p), std::sqrt(1.5 * 1.5 + 2.0 * 2.0), 1e-12);
+  const World::NearestObstacle nearest = world.nearest_obstacle(p);
+  EXPECT_EQ(nearest.index, 0);
+  EXPECT_EQ(nearest.distance, world.distance_to_obstacles(p));
+  EXPECT_EQ(World().nearest_obstacle(p).index, -1);
+}
+
 TEST(World, EmptyWorldIsInfinitelyFar) {
   EXPECT_TRUE(std::isinf(World{}.distance_to_obstacles({0.0, 0.0})));
 }

@@ -18,10 +18,13 @@ function eventText(group) {
     case "safety_task_relaxed":
       return `${d.task} relaxed (hard safety task)`;
     case "collision_started": {
-      // Who touched whom (summary.json's contacts): "pedestrian 3, walked into robot".
-      const who = d.person !== null && d.person !== undefined ? `${d.with} ${d.person}` : d.with;
+      // Who touched whom (summary.json's contacts): "pedestrian 3, walked into robot",
+      // "world.discs[0], robot moved into".
+      const given = (x) => x !== null && x !== undefined;
+      const who = given(d.person) ? `${d.with} ${d.person}` : given(d.obstacle) ? d.obstacle : d.with;
       const how = d.class ? `, ${d.class.replaceAll("_", " ")}` : "";
-      return `collision with ${who}${how} (${formatNumber(d.clearance_m)} m)`;
+      const speed = given(d.robot_speed_mps) ? `, robot at ${formatNumber(d.robot_speed_mps)} m/s` : "";
+      return `collision with ${who}${how} (${formatNumber(d.min_clearance_m ?? d.clearance_m)} m${speed})`;
     }
     default: {
       const label = eventStyle(group.kind).label;

@@ -144,7 +144,10 @@ class RunData {
         last.count += 1;
         continue;
       }
-      groups.push({ kind: event.kind, time: event.time, end: event.time, lastStep: event.step, count: 1, details: event.details || {} });
+      // A collision spans its contact (details.end_s); every other event is a moment.
+      const details = event.details || {};
+      const end = event.kind === "collision_started" && typeof details.end_s === "number" ? details.end_s : event.time;
+      groups.push({ kind: event.kind, time: event.time, end, lastStep: event.step, count: 1, details });
     }
     return groups;
   }

@@ -28,9 +28,11 @@ enum class EventKind {
   kInfeasibleStep,     ///< a step with status kInfeasible (one event per step)
   kSolverFailure,      ///< a step with status kSolverFailure (one event per step)
   kInvalidInput,       ///< a step with status kInvalidInput (one event per step)
-  kCollisionStarted,   ///< the clearance becomes < 0 (sim::step_clearance), with its class
-  kEscapeStarted,      ///< the controller starts leading a standstill escape (control::Liveness)
-  kEscapeEnded,        ///< the escape ends
+  /// a contact starts (sim::find_contacts: one per obstacle, pedestrian or user contact, also
+  /// when another contact is still open), with its party, class, robot speed and end
+  kCollisionStarted,
+  kEscapeStarted,  ///< the controller starts leading a standstill escape (control::Liveness)
+  kEscapeEnded,    ///< the escape ends
   /// a step that violated a hard safety task's row (one event per step), naming the task
   kSafetyTaskRelaxed,
 };

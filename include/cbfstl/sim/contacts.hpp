@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// Contacts of a run with attribution: who touched whom. A contact is a contiguous stretch of
-/// records with a negative clearance (sim/clearance.hpp) to the same thing: one obstacle
-/// surface (all obstacles together), one pedestrian (by crowd index) or the user. Contacts with
+/// records with a negative clearance (sim/clearance.hpp) to the same thing: one obstacle (a
+/// disc, a wall polyline or a polygon, World::obstacle_name), one pedestrian (by crowd index)
+/// or the user. Contacts with different things may overlap in time: each is its own. Contacts with
 /// people are classed by what happened at the onset, so that a reader can tell "the robot hit
 /// someone" from "someone walked into a standing robot" (the distinction HuNavSim draws as
 /// robot_on_person_collision / person_on_robot_collision):
@@ -18,6 +19,7 @@
 
 #include <array>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -45,6 +47,9 @@ inline constexpr int kNumContactCauses = 3;
 struct Contact {
   ClearanceTo with = ClearanceTo::kPedestrian;
   int person = -1;  ///< the pedestrian's crowd index; -1 for the user and obstacles
+  /// The obstacle's name in the scenario (World::obstacle_name, e.g. `world.discs[0]`); empty
+  /// for people.
+  std::string obstacle;
   ContactCause cause = ContactCause::kRobotMovedInto;
   int start_step = 0;       ///< the onset record's index
   int steps = 0;            ///< records in contact
@@ -58,15 +63,20 @@ struct Contact {
   control::StepStatus status = control::StepStatus::kSolved;
   double onset_clearance = 0.0;  ///< clearance at the onset record [m] (< 0)
   double min_clearance = 0.0;    ///< smallest clearance over the contact [m]
+
+  /// When it ended [s]: the end of its last record's step, start_time + duration (the last
+  /// record's time for a contact still open at the end of the trace).
+  [[nodiscard]] double end_time() const noexcept { return start_time + duration; }
 };
 
 struct ContactMetrics {
-  /// Every contact, by onset record; within a record obstacle, pedestrians by index, user.
+  /// Every contact, by onset record; within a record obstacles, pedestrians, each by index,
+  /// then the user.
   std::vector<Contact> contacts;
   /// Contacts with pedestrians per cause (index: ContactCause).
   std::array<int, kNumContactCauses> pedestrian_by_cause{};
   int user = 0;      ///< contacts with the user (any cause)
-  int obstacle = 0;  ///< contacts with obstacles
+  int obstacle = 0;  ///< contacts with obstacles (each obstacle's counted on its own)
   /// Contacts the robot caused: obstacle contacts and robot_moved_into contacts with a
   /// pedestrian or the user. Zero is half of the summary's `success`.
   int robot_caused = 0;

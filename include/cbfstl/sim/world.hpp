@@ -6,6 +6,7 @@
 /// suggest the nearest known one.
 
 #include <Eigen/Core>
+#include <limits>
 #include <map>
 #include <span>
 #include <string>
@@ -65,9 +66,26 @@ class World {
   /// disc or polygon), +inf for an empty world.
   [[nodiscard]] double distance_to_obstacles(const Eigen::Vector2d& p) const noexcept;
 
+  /// The obstacles one by one, as the scenario lists them: obstacle i is one of the discs,
+  /// then the walls (a whole polyline each, as written), then the polygons.
+  [[nodiscard]] int num_obstacles() const noexcept;
+  /// Obstacle i's name in the scenario file: `world.discs[0]`, `world.walls[2]`,
+  /// `world.polygons[1]`. Requires 0 <= i < num_obstacles().
+  [[nodiscard]] std::string obstacle_name(int i) const;
+  /// Signed distance [m] from p to obstacle i's surface (a wall's: its nearest segment's).
+  /// Requires 0 <= i < num_obstacles().
+  [[nodiscard]] double distance_to_obstacle(int i, const Eigen::Vector2d& p) const noexcept;
+  /// The obstacle nearest to p: its index (-1 for an empty world) and signed distance [m].
+  struct NearestObstacle {
+    int index = -1;
+    double distance = std::numeric_limits<double>::infinity();
+  };
+  [[nodiscard]] NearestObstacle nearest_obstacle(const Eigen::Vector2d& p) const noexcept;
+
  private:
   cbf::StaticObstacles obstacles_;
-  int num_walls_ = 0;
+  /// Wall w is segments [wall_ends_[w - 1], wall_ends_[w]) of obstacles_ (from 0 for w = 0).
+  std::vector<std::size_t> wall_ends_;
   std::map<std::string, Place, std::less<>> places_;
   std::map<std::string, Region, std::less<>> regions_;
 };

@@ -74,9 +74,9 @@ TEST(IoScenarioWarnings, TheRobotStartingInAnObstacle) {
                                      "barrier starts negative")));
   EXPECT_THAT(warnings_of(world + "robot: {initial: [0.95, 0, 0]}\n"), IsEmpty());
   // Walls and polygons too; the default pose (the origin) is reported at the file.
-  EXPECT_THAT(warnings_of("world: {walls: [[[-1, 0.1], [1, 0.1]]]}\n"),
-              ElementsAre("test.yaml: robot.initial = (0, 0): the robot starts 0.1 m from a wall "
-                          "(world.walls), less than its radius 0.3 m "
+  EXPECT_THAT(warnings_of("world: {walls: [[[-5, 3], [5, 3]], [[-1, 0.1], [1, 0.1]]]}\n"),
+              ElementsAre("test.yaml: robot.initial = (0, 0): the robot starts 0.1 m from "
+                          "world.walls[1], less than its radius 0.3 m "
                           "(controller.obstacles.robot_radius): the run starts in collision"));
   EXPECT_THAT(warnings_of("world: {polygons: [[[-1, -1], [1, -1], [1, 1], [-1, 1]]]}\n"),
               ElementsAre(StartsWith("test.yaml: robot.initial = (0, 0): the robot starts with "

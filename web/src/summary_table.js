@@ -29,14 +29,24 @@ function failureReasons(summary) {
   return reasons;
 }
 
+/** A scenario labelled other than pass (summary.json's expect), as the CLI prints it; else "". */
+function expectationText(summary) {
+  const e = summary.expect;
+  if (!e || e.outcome === "pass") return "";
+  const met = e.outcome === "stress" ? "" : e.met ? " (met)" : " (NOT met)";
+  return `expected: ${e.outcome}${met}: ${e.reason}`;
+}
+
 function renderVerdict(element, summary, scene) {
   const passed = summary.passed === true;
   const reasons = passed ? [] : failureReasons(summary);
+  const expected = expectationText(summary);
   element.innerHTML =
     `<span class="verdict ${passed ? "pass" : "fail"}" id="verdict">${passed ? "PASSED" : "FAILED"}</span>` +
     `<span class="run-name">scenario <b>${escapeHtml(summary.scenario)}</b>, seed ${escapeHtml(summary.seed)}, ` +
     `${formatNumber(summary.duration_s, 4)} s, ${summary.steps} steps at ${formatNumber(1 / scene.sim.dt)} Hz</span>` +
-    (reasons.length ? `<span class="reasons">${escapeHtml(reasons.join(", "))}</span>` : "");
+    (reasons.length ? `<span class="reasons">${escapeHtml(reasons.join(", "))}</span>` : "") +
+    (expected ? `<span class="expected muted" id="expected">${escapeHtml(expected)}</span>` : "");
 }
 
 function renderSummaryTable(element, summary) {

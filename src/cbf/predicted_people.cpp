@@ -61,11 +61,12 @@ Approach closest_approach(const Eigen::Vector2d& p, const Eigen::Vector2d& v,
     const double closing2 = closing.squaredNorm();
     const double s = closing2 > 0.0 ? std::clamp(-offset.dot(closing) / closing2, 0.0, step) : 0.0;
     const Eigen::Vector2d miss = offset + s * closing;
+    const double distance = miss.norm();
     // Nearest by distance, the growth counted at that time: the growth would otherwise
     // make the nearest point jump between the path's start and a later segment.
-    if (miss.norm() < nearest) {
-      nearest = miss.norm();
-      best = {nearest - (clearance + growth * (time + s)), time + s, miss};
+    if (distance < nearest) {
+      nearest = distance;
+      best = {distance - (clearance + growth * (time + s)), time + s, miss};
     }
     from = to;
     time += step;
@@ -79,6 +80,93 @@ Approach closest_approach(const Eigen::Vector2d& p, const Eigen::Vector2d& v,
 constexpr double kMinLead = 0.5;
 /// A sideways step counts at least this much of itself towards the miss [1].
 constexpr double kMinAlignment = 0.5;
+
+/// The course row of one person (the header's formulas) into `row`; false when there is
+/// none: nearest now, where the hard row says all this one would.
+bool write_course_row(const Approach& approach, const Person& person,
+                      const Eigen::Vector2d& velocity, double horizon,
+                      BarrierSample& row) noexcept {
+  if (approach.time <= 0.0) return false;
+  // Changing the velocity by dv moves the closest approach by lead dv (the envelope theorem:
+  // the time of closest approach is stationary), so the row asks, along the miss direction n,
+  // the change that clears the person by then: n.(v - v0) >= -margin / lead, written as a
+  // sample with h = margin / lead, dh/dx = n, dh/dt = -n.v0 (and scaled, below). The
+  // controller's anticipation gain scales how much of it one step asks (1: all).
+  const double lead = std::max(approach.time, kMinLead);
+  const double miss = approach.miss.norm();
+  const double walking = person.velocity.norm();
+  Eigen::Vector2d normal;
+  double to_clear = approach.margin;
+  if (miss > kOnPath && walking > 0.0 && approach.miss.dot(person.velocity) > 0.0) {
+    // Ahead of the person at the closest approach: out of its way sideways, not on ahead of
+    // it, which a faster walker catches up with, to the side the robot would pass on. The
+    // sideways change moves the miss by its alignment with the miss direction (at least
+    // kMinAlignment counted).
+    const Eigen::Vector2d heading = person.velocity / walking;
+    const Eigen::Vector2d left(-heading.y(), heading.x());
+    const double side = approach.miss.dot(left);
+    normal = side >= 0.0 ? left : Eigen::Vector2d(-left);
+    to_clear = approach.margin / std::max(std::abs(side) / miss, kMinAlignment);
+  } else if (miss > kOnPath) {
+    normal = approach.miss / miss;
+  } else {
+    // Dead on course: pass on the person's left, the right of the robot's relative motion.
+    const Eigen::Vector2d relative = velocity - person.velocity;
+    const double speed = relative.norm();
+    normal = speed > 0.0 ? Eigen::Vector2d(relative.y(), -relative.x()) / speed
+                         : Eigen::Vector2d(0.0, 1.0);
+  }
+  // The row scaled by horizon / lead: its slack costs more the sooner the contact, so an
+  // imminent one outranks a task and a distant one yields to it.
+  const double urgency = horizon / lead;
+  row.h = urgency * to_clear / lead;
+  row.dh_dx << urgency * normal.x(), urgency * normal.y(), 0.0;
+  row.dh_dt = -urgency * normal.dot(velocity);
+  return true;
+}
+
+/// The path row of one person (the header's formulas) into `row`, raised by kCourseGain times
+/// the course margin `course` so that it fades in; false when the path's nearest point is
+/// where the person stands (the hard row says all this one would).
+bool write_path_row(const Eigen::Vector2d& p, const Person& person,
+                    std::span<const Eigen::Vector2d> predicted, double step, double clearance,
+                    double growth, double course, BarrierSample& row) noexcept {
+  // h = min over the path of d(p, path point) - (D + growth * its time).
+  double best = (p - person.position).norm() - clearance;
+  Eigen::Vector2d nearest = person.position;
+  double nearest_time = 0.0;
+  Eigen::Vector2d from = person.position;
+  double from_time = 0.0;
+  for (const Eigen::Vector2d& to : predicted) {
+    const double s = worst_on_segment(p, from, to, growth * step);
+    const Eigen::Vector2d c = from + s * (to - from);
+    const double time = from_time + s * step;
+    const double h = (p - c).norm() - (clearance + growth * time);
+    if (h < best) {
+      best = h;
+      nearest = c;
+      nearest_time = time;
+    }
+    from = to;
+    from_time += step;
+  }
+  if (nearest_time <= 0.0) return false;
+  // The distance itself, not its square: its gradient has unit length even on the path,
+  // where the squared distance's vanishes and the row could not say which way to go.
+  const double distance = (p - nearest).norm();
+  Eigen::Vector2d normal;
+  if (distance > kOnPath) {
+    normal = (p - nearest) / distance;
+  } else {
+    // On the path: step to the person's left (the side a person keeping right leaves free).
+    const Eigen::Vector2d heading = (predicted.back() - person.position).normalized();
+    normal = Eigen::Vector2d(-heading.y(), heading.x());
+  }
+  row.h = best + kCourseGain * std::max(0.0, course);
+  row.dh_dx << normal.x(), normal.y(), 0.0;
+  row.dh_dt = -normal.dot(person.velocity);
+  return true;
+}
 
 }  // namespace
 
@@ -122,9 +210,9 @@ int PredictedPeopleTerm::write(const TermInput& input,
   if (!enabled()) return 0;
   const Eigen::Vector2d p = input.x.head<2>();
   const double margin = people_.robot_radius + people_.safety_margin;
-  // Equal steps ending at the horizon.
-  // Constant velocity predicts a straight path: one segment is exact, and the rows' cost
-  // grows with the segments (100 people at 3 s in 0.5 s steps: 5.5 against 4.4 us p50).
+  // Equal steps ending at the horizon. Constant velocity predicts a straight path: one
+  // segment is exact, and the rows' cost grows with the segments (100 people at 3 s in 0.5 s
+  // steps: 5.5 against 4.4 us p50).
   const int points = predictor_ == &constant_velocity_ ? 1 : points_;
   const double step = settings_.horizon / points;
   std::array<Eigen::Vector2d, kMaxPredictedPoints> path;
@@ -139,90 +227,17 @@ int PredictedPeopleTerm::write(const TermInput& input,
     const double clearance = std::sqrt(hard_clearance * hard_clearance + pass * pass);
     const double growth = settings_.spread * person.velocity.norm();
     predictor_->predict(person, input.t, step, predicted);
-    // Off a collision course by m, the row is raised by kCourseGain m, and dropped where
-    // that puts it out of reach: a row that appears and vanishes with the course would
-    // switch the command back and forth.
+    // More than kCourseCutoff off a collision course, no row: a row that appeared and
+    // vanished with the course while it binds would switch the command back and forth.
     const Approach approach =
         closest_approach(p, input.velocity, person.position, predicted, step, clearance, growth);
-    const double course = approach.margin;
-    if (course > kCourseCutoff) continue;
-    if (settings_.row == AnticipationRow::kCourse) {
-      // Met now or nearest now: the hard row says all this one would.
-      if (approach.time <= 0.0) continue;
-      // Changing the velocity by dv moves the closest approach by lead dv (the envelope
-      // theorem: the time of closest approach is stationary), so the row asks, along the
-      // miss direction n, the change that clears the person by then: n.(v - v0) >= -margin /
-      // lead, written as a sample with h = margin / lead, dh/dx = n, dh/dt = -n.v0. The
-      // controller's anticipation gain scales how much of it one step asks (1: all).
-      const double lead = std::max(approach.time, kMinLead);
-      const double miss = approach.miss.norm();
-      Eigen::Vector2d normal;
-      const double walking = person.velocity.norm();
-      double to_clear = course;
-      if (miss > kOnPath && walking > 0.0 && approach.miss.dot(person.velocity) > 0.0) {
-        // Ahead of the person at the closest approach: out of its way sideways, not on
-        // ahead of it, which a faster walker catches up with, to the side the robot would
-        // pass on. The sideways change moves the miss by its alignment with the miss
-        // direction (at least kMinAlignment counted).
-        const Eigen::Vector2d heading = person.velocity / walking;
-        const Eigen::Vector2d left(-heading.y(), heading.x());
-        const double side = approach.miss.dot(left);
-        normal = side >= 0.0 ? left : Eigen::Vector2d(-left);
-        to_clear = course / std::max(std::abs(side) / miss, kMinAlignment);
-      } else if (miss > kOnPath) {
-        normal = approach.miss / miss;
-      } else {
-        // Dead on course: pass on the person's left, the right of the robot's relative motion.
-        const Eigen::Vector2d relative = input.velocity - person.velocity;
-        const double speed = relative.norm();
-        normal = speed > 0.0 ? Eigen::Vector2d(relative.y(), -relative.x()) / speed
-                             : Eigen::Vector2d(0.0, 1.0);
-      }
-      // The row scaled by horizon / lead: its slack costs more the sooner the contact, so an
-      // imminent one outranks a task and a distant one yields to it.
-      const double urgency = settings_.horizon / lead;
-      BarrierSample& row = out[k++];
-      row.h = urgency * to_clear / lead;
-      row.dh_dx << urgency * normal.x(), urgency * normal.y(), 0.0;
-      row.dh_dt = -urgency * normal.dot(input.velocity);
-      continue;
-    }
-    // h = min over the path of d(p, path point) - (D + growth * its time).
-    double best = (p - person.position).norm() - clearance;
-    Eigen::Vector2d nearest = person.position;
-    double nearest_time = 0.0;
-    Eigen::Vector2d from = person.position;
-    double from_time = 0.0;
-    for (const Eigen::Vector2d& to : predicted) {
-      const double s = worst_on_segment(p, from, to, growth * step);
-      const Eigen::Vector2d c = from + s * (to - from);
-      const double time = from_time + s * step;
-      const double h = (p - c).norm() - (clearance + growth * time);
-      if (h < best) {
-        best = h;
-        nearest = c;
-        nearest_time = time;
-      }
-      from = to;
-      from_time += step;
-    }
-    // Nearest where the person stands: the hard row already says all this one would.
-    if (nearest_time <= 0.0) continue;
-    // The distance itself, not its square: its gradient has unit length even on the path,
-    // where the squared distance's vanishes and the row could not say which way to go.
-    const double distance = (p - nearest).norm();
-    Eigen::Vector2d normal;
-    if (distance > kOnPath) {
-      normal = (p - nearest) / distance;
-    } else {
-      // On the path: step to the person's left (the side a person keeping right leaves free).
-      const Eigen::Vector2d heading = (predicted.back() - person.position).normalized();
-      normal = Eigen::Vector2d(-heading.y(), heading.x());
-    }
-    BarrierSample& s = out[k++];
-    s.h = best + kCourseGain * std::max(0.0, course);
-    s.dh_dx << normal.x(), normal.y(), 0.0;
-    s.dh_dt = -normal.dot(person.velocity);
+    if (approach.margin > kCourseCutoff) continue;
+    const bool wrote =
+        settings_.row == AnticipationRow::kCourse
+            ? write_course_row(approach, person, input.velocity, settings_.horizon, out[k])
+            : write_path_row(p, person, predicted, step, clearance, growth, approach.margin,
+                             out[k]);
+    if (wrote) ++k;
   }
   return static_cast<int>(k);
 }

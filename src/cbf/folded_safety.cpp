@@ -90,7 +90,7 @@ int FoldedSafetyBarrier::write_terms(const TermInput& input,
 
   const Eigen::Vector2d p = input.x.head<2>();
   const PeopleTermSettings& people = settings_.people;
-  const double margin = settings_.robot_radius + people.safety_margin;
+  const double margin = people_margin(settings_.robot_radius, people);
   const std::size_t max_people = static_cast<std::size_t>(people.max_people);
   for (std::size_t j = 0; j < input.people.size() && j < max_people && n < out.size(); ++j) {
     const Person& person = input.people[j];

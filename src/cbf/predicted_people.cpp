@@ -317,7 +317,7 @@ int PredictedPeopleTerm::write(const TermInput& input,
                                std::span<BarrierSample> out) const noexcept {
   if (!enabled()) return 0;
   const Eigen::Vector2d p = input.x.head<2>();
-  const double margin = robot_radius_ + people_.safety_margin;
+  const double margin = people_margin(robot_radius_, people_);
   // Equal steps ending at the horizon. Constant velocity predicts a straight path: one
   // segment is exact, and the rows' cost grows with the segments (100 people at 3 s in 0.5 s
   // steps: 5.5 against 4.4 us p50).

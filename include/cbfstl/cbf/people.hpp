@@ -18,6 +18,14 @@ struct PeopleTermSettings {
   void validate() const;  ///< throws cbfstl::Error naming the field and value
 };
 
+/// How far beyond a person's radius the robot's centre stays [m]: R + d_safe. Every row that
+/// keeps the robot off people (the hard rows, the anticipating rows, the folded barrier) reads
+/// it from here.
+[[nodiscard]] inline double people_margin(double robot_radius,
+                                          const PeopleTermSettings& settings) noexcept {
+  return robot_radius + settings.safety_margin;
+}
+
 /// One row per perceived person in input order, at most max_people (the rest are ignored; the
 /// controller reports the overflow), then one for the user if include_user and a user is
 /// perceived.
@@ -29,8 +37,8 @@ class PeopleTerm final : public BarrierTerm {
   int write(const TermInput& input, std::span<BarrierSample> out) const noexcept override;
   [[nodiscard]] const PeopleTermSettings& settings() const noexcept { return settings_; }
   [[nodiscard]] double robot_radius() const noexcept { return robot_radius_; }
-  /// How far beyond a person's radius the robot's centre stays [m]: R + d_safe.
-  [[nodiscard]] double margin() const noexcept { return robot_radius_ + settings_.safety_margin; }
+  /// people_margin() of this term's R and settings [m].
+  [[nodiscard]] double margin() const noexcept { return people_margin(robot_radius_, settings_); }
 
  private:
   double robot_radius_;

@@ -17,6 +17,8 @@ namespace cbfstl::io {
 namespace {
 
 using ::testing::ElementsAre;
+using ::testing::EndsWith;
+using ::testing::HasSubstr;
 using ::testing::IsEmpty;
 using ::testing::StartsWith;
 
@@ -85,12 +87,44 @@ TEST(IoScenarioWarnings, TheRobotStartingInAnObstacle) {
 }
 
 TEST(IoScenarioWarnings, TheRobotStartingOnTheUser) {
-  EXPECT_THAT(warnings_of("user: {initial: [0.3, 0]}\n"),
-              ElementsAre("test.yaml:1:17: user.initial = (0.3, 0): the user starts 0.3 m from "
+  // Behind the robot, where the default field of view looks; 0.3 m is also nearer than its
+  // distance band, which the next test covers.
+  EXPECT_THAT(warnings_of("user: {initial: [-0.3, 0]}\n"),
+              ElementsAre("test.yaml:1:17: user.initial = (-0.3, 0): the user starts 0.3 m from "
                           "the robot's centre, closer than the robot's and the user's radii 0.3 + "
                           "0.25 m (controller.robot_radius + user.follower.radius): the run starts "
-                          "with the robot on the user"));
-  EXPECT_THAT(warnings_of("user: {initial: [0.6, 0]}\n"), IsEmpty());
+                          "with the robot on the user",
+                          StartsWith("test.yaml:1:17: user.initial = (-0.3, 0): the user starts "
+                                     "outside the robot's field of view")));
+  EXPECT_THAT(warnings_of("user: {initial: [-0.7, 0]}\n"), IsEmpty());
+}
+
+TEST(IoScenarioWarnings, TheUserStartingOutOfView) {
+  // The default view: behind the robot (bearing 180 deg, 90 deg wide), 0.6 to 3 m away; the
+  // user detected within 3 m. In front of the robot: outside the sector.
+  EXPECT_THAT(
+      warnings_of("user: {initial: [1.5, 0]}\n"),
+      ElementsAre("test.yaml:1:17: user.initial = (1.5, 0): the user starts outside the "
+                  "robot's field of view, at bearing 0 deg in the robot's frame, outside "
+                  "the sector 180 +- 45 deg (controller.fov.bearing, controller.fov.width): "
+                  "the FOV rows start violated and the run starts relaxed until the robot "
+                  "has the user in view"));
+  // The same place seen by a robot turned round is in view; 0.58 m behind is too close.
+  EXPECT_THAT(warnings_of("robot: {initial: [0, 0, 180 deg]}\nuser: {initial: [1.5, 0]}\n"),
+              IsEmpty());
+  EXPECT_THAT(warnings_of("user: {initial: [-0.58, 0]}\n"),
+              ElementsAre(EndsWith("the user starts outside the robot's field of view, 0.58 m "
+                                   "from the robot, nearer than controller.fov.min_distance 0.6 "
+                                   "m: the FOV rows start violated and the run starts relaxed "
+                                   "until the robot has the user in view")));
+  // Beyond the band but detected (a longer detection range).
+  EXPECT_THAT(
+      warnings_of("user: {initial: [-3.5, 0], detection: {range: 4}}\n"),
+      ElementsAre(HasSubstr("3.5 m from the robot, beyond controller.fov.max_distance 3 m")));
+  // Not detected at the start (beyond the range), or no FOV rows: nothing to say.
+  EXPECT_THAT(warnings_of("user: {initial: [5, 0]}\n"), IsEmpty());
+  EXPECT_THAT(warnings_of("user: {initial: [1.5, 0]}\ncontroller: {enable_fov: false}\n"),
+              IsEmpty());
 }
 
 TEST(IoScenarioWarnings, ASelfIntersectingRegion) {

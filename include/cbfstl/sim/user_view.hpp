@@ -11,6 +11,8 @@
 #include <limits>
 #include <string_view>
 
+#include "cbfstl/cbf/field_of_view.hpp"
+
 namespace cbfstl::sim {
 
 /// The user's view state. When several reasons hold, the distance is named first: a user too
@@ -28,6 +30,12 @@ struct ViewBand {
   double min_distance = 0.0;
   double max_distance = std::numeric_limits<double>::infinity();
 };
+
+/// The band the FOV constraint keeps the user in: [min_distance, max_distance] with its
+/// distance_band rows, else none.
+[[nodiscard]] inline ViewBand view_band(const cbf::FieldOfViewSettings& fov) noexcept {
+  return fov.distance_band ? ViewBand{fov.min_distance, fov.max_distance} : ViewBand{};
+}
 
 /// Classifies one instant from the sector rows h1, h2 [m] and the robot-centre-to-user
 /// distance [m]. A NaN distance is treated as within the band.

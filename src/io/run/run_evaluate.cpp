@@ -10,6 +10,7 @@
 #include "cbfstl/io/outputs/summary_json.hpp"
 #include "cbfstl/io/outputs/trace_csv_writer.hpp"
 #include "cbfstl/sim/metrics.hpp"
+#include "cbfstl/sim/user_view.hpp"
 #include "io/outputs/json_text.hpp"
 #include "io/run/run_stages.hpp"
 
@@ -33,10 +34,9 @@ sim::MetricsSettings metrics_settings(const BuiltRun& built, const sim::Trace& t
       built.mission ? &built.mission->specification_barrier() : nullptr);
   settings.view_from = phase.from_s;
   settings.view_to = phase.to_s;
-  if (controller.fov.distance_band) {
-    settings.view_min_distance = controller.fov.min_distance;
-    settings.view_max_distance = controller.fov.max_distance;
-  }
+  const sim::ViewBand band = sim::view_band(controller.fov);
+  settings.view_min_distance = band.min_distance;
+  settings.view_max_distance = band.max_distance;
   // Reach tasks (eventually, and the reach half of an until) end the time to goal and the
   // path's legs; freezing counts while one is pending.
   if (built.mission) {

@@ -3,12 +3,16 @@
 // and says what will happen, so that a user learns it before the run rather than from it.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
+#include "cbfstl/cbf/field_of_view.hpp"
+#include "cbfstl/sim/user_view.hpp"
 #include "common/number_format.hpp"
 #include "io/scenario/yaml_sections.hpp"
 
@@ -72,6 +76,52 @@ void warn_robot_start(YamlContext& context, const Scenario& scenario) {
             " m (controller.robot_radius + user.follower.radius): the run starts with the robot "
             "on the user");
   }
+}
+
+// A user perceived at the first step but outside the FOV: its rows start violated, so the run
+// starts relaxed and, with the view required over the guiding phase, out of view.
+void warn_user_start_out_of_view(YamlContext& context, const Scenario& scenario) {
+  const control::ControllerSettings& controller = scenario.controller;
+  const Eigen::Vector2d p = scenario.robot.initial.head<2>();
+  const Eigen::Vector2d position = scenario.user.initial.position;
+  const double distance = (position - p).norm();
+  if (!controller.enable_fov || !(distance <= scenario.user.detection.range)) return;
+  const cbf::User user{position, Eigen::Vector2d::Zero(), scenario.user.follower.radius};
+  cbf::TermInput input;
+  input.x = scenario.robot.initial;
+  input.user = &user;
+  std::array<cbf::BarrierSample, 4> rows{};
+  if (cbf::FieldOfViewTerm(controller.fov).write(input, rows) < 2) return;
+  const cbf::FieldOfViewSettings& fov = controller.fov;
+  std::string why;
+  switch (sim::user_view(rows[0].h, rows[1].h, distance, sim::view_band(fov))) {
+    case sim::UserView::kInView:
+      return;
+    case sim::UserView::kTooClose:
+      why = format_number(distance) +
+            " m from the robot, nearer than controller.fov.min_distance " +
+            format_number(fov.min_distance) + " m";
+      break;
+    case sim::UserView::kTooFar:
+      why = format_number(distance) + " m from the robot, beyond controller.fov.max_distance " +
+            format_number(fov.max_distance) + " m";
+      break;
+    case sim::UserView::kOutsideSector: {
+      const Eigen::Vector2d q = cbf::FieldOfViewTerm::relative_position(input.x, position);
+      const double degrees = 180.0 / std::numbers::pi;
+      why = "at bearing " + format_number(std::atan2(q.y(), q.x()) * degrees) +
+            " deg in the robot's frame, outside the sector " +
+            format_number(fov.bearing * degrees) + " +- " +
+            format_number(0.5 * fov.width * degrees) +
+            " deg (controller.fov.bearing, controller.fov.width)";
+      break;
+    }
+  }
+  context.warn(first_recorded(context, {"user.initial", "user.follower", "robot.initial", "user"}),
+               "user.initial", format_point(position),
+               "the user starts outside the robot's field of view, " + why +
+                   ": the FOV rows start violated and the run starts relaxed until the robot has "
+                   "the user in view");
 }
 
 // The track files' people present at no time of the run [0, sim.duration].
@@ -215,6 +265,7 @@ void warn_if_window_empty(YamlContext& context, const std::string& path,
 
 void add_scenario_warnings(YamlContext& context, const Scenario& scenario) {
   warn_robot_start(context, scenario);
+  warn_user_start_out_of_view(context, scenario);
   warn_tracks_outside_the_run(context, scenario);
   warn_sampling_period(context, scenario);
 }

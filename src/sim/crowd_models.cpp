@@ -20,6 +20,7 @@ std::unique_ptr<CrowdMotion> make_crowd_motion(const CrowdMotionSettings& settin
       return std::make_unique<ReactiveReplayMotion>(crowd, settings.social_force,
                                                     settings.reactive_replay);
     case PedestrianModel::kReplay:
+    case PedestrianModel::kNone:  // an empty crowd (the scenario loader leaves it out)
       break;
   }
   return std::make_unique<ReplayMotion>(crowd);

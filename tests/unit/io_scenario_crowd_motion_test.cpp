@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "cbfstl/io/run/run.hpp"
@@ -63,6 +64,21 @@ TEST(IoScenarioCrowdMotion, KeysSetTheirFields) {
   EXPECT_EQ(
       load_scenario_text("pedestrians: {model: reactive_replay}", "t.yaml").crowd_motion.model,
       sim::PedestrianModel::kReactiveReplay);
+}
+
+TEST(IoScenarioCrowdMotion, NoneLeavesThePeopleOutButChecksThem) {
+  const std::string people =
+      "pedestrians:\n"
+      "  scripted: [{waypoints: [[0, 1], [4, 1]], speed: 1}]\n";
+  EXPECT_EQ(load_scenario_text(people, "t.yaml").crowd.size(), 1u);
+  const Scenario none = load_scenario_text(people + "  model: none\n", "t.yaml");
+  EXPECT_EQ(none.crowd_motion.model, sim::PedestrianModel::kNone);
+  EXPECT_EQ(none.crowd.size(), 0u);
+  // Left out, not unread: a bad entry is the same error as with the other models.
+  const std::string bad = "pedestrians:\n  scripted: [{waypoints: [[0, 1], [2, 1]], speed: -1}]\n";
+  EXPECT_EQ(error_of(bad + "  model: none\n"),
+            "test.yaml:2:51: pedestrians.scripted[0].speed = -1: must be > 0");
+  EXPECT_EQ(error_of(bad + "  model: none\n"), error_of(bad));
 }
 
 TEST(IoScenarioCrowdMotion, ErrorsNameTheFileTheFieldAndTheValue) {
@@ -131,6 +147,13 @@ TEST_F(RunCrowdMotion, SocialForcePeopleDifferFromReplayAndStayFinite) {
   EXPECT_TRUE(std::isfinite(reacting.summary.metrics.min_pedestrian_clearance));
   EXPECT_NE(reacting.summary.metrics.min_pedestrian_clearance,
             replay.summary.metrics.min_pedestrian_clearance);
+}
+
+TEST_F(RunCrowdMotion, NoneRunsTheScenarioWithoutItsPeople) {
+  const RunOutcome none = run("  model: none\n");
+  EXPECT_TRUE(none.data.people.names().empty()) << "people.csv: no pedestrian columns";
+  EXPECT_EQ(none.summary.metrics.min_pedestrian_clearance, std::numeric_limits<double>::infinity());
+  EXPECT_LT(run("").summary.metrics.min_pedestrian_clearance, 1.0);  // they walk through
 }
 
 }  // namespace

@@ -19,6 +19,9 @@ enum class PedestrianModel {
   kReplay,          ///< scripts and recordings as they are (ReplayMotion)
   kSocialForce,     ///< every member a social force agent (SocialForceMotion)
   kReactiveReplay,  ///< recordings that give way to the robot and the user
+  /// Nobody: the scenario's pedestrians left out (the same episode without people, the
+  /// baseline of time to goal and path length). The scenario loader empties the crowd.
+  kNone,
 };
 
 struct CrowdMotionSettings {

@@ -172,6 +172,12 @@ void read_pedestrians(YamlContext& context, const YAML::Node& node, Scenario& sc
   } catch (const Error& e) {
     context.rethrow(e, "pedestrians", map.position());
   }
+  // `none` is the same scenario without its people: the lists are read and checked as
+  // written (so that a grid over the model varies only the crowd), then left out.
+  if (motion.model == sim::PedestrianModel::kNone) {
+    scripted.clear();
+    tracks.clear();
+  }
   scenario.crowd = sim::Crowd(std::move(scripted), std::move(tracks));
 }
 

@@ -47,10 +47,11 @@ inline constexpr std::array<std::pair<std::string_view, sim::EndBehavior>, 3> kE
     {{"stand", sim::EndBehavior::kStand},
      {"disappear", sim::EndBehavior::kDisappear},
      {"continue", sim::EndBehavior::kContinue}}};
-inline constexpr std::array<std::pair<std::string_view, sim::PedestrianModel>, 3>
+inline constexpr std::array<std::pair<std::string_view, sim::PedestrianModel>, 4>
     kPedestrianModelNames{{{"replay", sim::PedestrianModel::kReplay},
                            {"social_force", sim::PedestrianModel::kSocialForce},
-                           {"reactive_replay", sim::PedestrianModel::kReactiveReplay}}};
+                           {"reactive_replay", sim::PedestrianModel::kReactiveReplay},
+                           {"none", sim::PedestrianModel::kNone}}};
 
 /// `robot:` section.
 struct RobotSpec {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "cbfstl/io/scenario/guiding_legs.hpp"
 #include "cbfstl/io/scenario/suite.hpp"
@@ -68,6 +69,50 @@ TEST(Suite, TinySuiteGivesValidGuidingEpisodes) {
   EXPECT_EQ(ids.size(), 4u);
   EXPECT_TRUE(std::is_sorted(suite.episodes.begin(), suite.episodes.end(),
                              [](const Episode& a, const Episode& b) { return a.id < b.id; }));
+}
+
+// Every leg of a scene is built from one template (the base with the guiding parts replaced
+// once): each episode must still hold only its own leg's world, no pedestrian of the base, its
+// keys in the same order as the others', and the vary values over the derived ones.
+TEST(Suite, EveryLegIsBuiltAlikeAndVaryValuesWin) {
+  const std::string yaml =
+      "base: " + (kSource / "scenarios/reference.yaml").string() +
+      "\nlegs: {length: 2, directions: 2, start_times: 2}\nscenes:\n  - {file: " +
+      (kShared / "data/pedestrians/students003.txt").string() +
+      ", name: students}\nvary: {sim.duration: [9, 11]}\n";
+  const Suite suite = load_suite_text(yaml, "legs.yaml");
+  ASSERT_EQ(suite.episodes.size(), 8u);
+  const auto top_keys = [](const std::string& text) {
+    std::vector<std::string> keys;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      if (!line.empty() && line[0] != ' ') keys.push_back(line.substr(0, line.find(':')));
+    }
+    return keys;
+  };
+  const std::vector<std::string> first_keys = top_keys(suite.episodes.front().yaml);
+  for (const Episode& episode : suite.episodes) {
+    SCOPED_TRACE(episode.id);
+    EXPECT_EQ(top_keys(episode.yaml), first_keys);
+    const Scenario scenario = load_episode(episode);
+    EXPECT_EQ(scenario.world.place_names(), (std::vector<std::string>{"LegGoal", "LegStart"}));
+    EXPECT_EQ(scenario.world.region_names(), std::vector<std::string>{"SceneExtent"});
+    EXPECT_EQ(scenario.world.num_obstacles(), 0);
+    EXPECT_EQ(episode.yaml.find("scripted"), std::string::npos);
+    EXPECT_EQ(scenario.track_sources.size(), 1u);
+    const double duration = episode.parameters.back().second == "9" ? 9.0 : 11.0;
+    EXPECT_EQ(scenario.runner.duration, duration);
+  }
+  // Legs differ: no two episodes share a robot start and a track window.
+  std::set<std::string> starts;
+  for (const Episode& episode : suite.episodes) {
+    const Scenario scenario = load_episode(episode);
+    starts.insert(std::to_string(scenario.robot.initial.x()) + " " +
+                  std::to_string(scenario.robot.initial.y()) + " " +
+                  std::to_string(scenario.track_sources[0].settings.window_start) + " " +
+                  std::to_string(scenario.runner.duration));
+  }
+  EXPECT_EQ(starts.size(), suite.episodes.size());
 }
 
 TEST(Suite, LoadingIsDeterministic) {

@@ -53,6 +53,12 @@ struct Draft {
   bool guiding = false;
 };
 
+/// An episode made (its text written and checked, its tree gone) and the node it came from.
+struct Made {
+  Episode episode;
+  YAML::Node origin;
+};
+
 std::string sanitize(std::string_view text) {
   std::string out;
   for (const char c : text) {
@@ -159,9 +165,12 @@ class SuiteLoader {
     if (scenario_sources_.empty() || !scene_sources.empty()) check_vary(base_tree_);
     for (const ScenarioSource& source : scenario_sources_) check_vary(source.tree);
 
-    std::vector<Draft> drafts;
+    // Each episode is made (written, checked, its tree dropped) as soon as it is drafted: a
+    // tree is ~100 KB of yaml-cpp nodes, so holding every draft until the end made the
+    // loading's memory grow with the number of episodes.
+    suite_name_ = suite.name;
     for (const std::vector<std::size_t>& point : grid(vary_)) {
-      for (const internal::SceneSource& scene : scene_sources) add_scene(scene, point, drafts);
+      for (const internal::SceneSource& scene : scene_sources) add_scene(scene, point);
       for (const ScenarioSource& source : scenario_sources_) {
         Draft draft;
         draft.tree.reset(overridden(own_copy(source.absolute_tree), point));
@@ -169,46 +178,38 @@ class SuiteLoader {
         draft.episode.parameters = {{"scenario", source.name}};
         draft.episode.id = source.name;
         finish_draft(draft, point);
-        drafts.push_back(std::move(draft));
+        make(draft);
       }
       if (scene_sources.empty() && scenario_sources_.empty()) {
         Draft draft;
         draft.tree.reset(overridden(own_copy(base_absolute_), point));
         draft.origin = base;
         finish_draft(draft, point);
-        drafts.push_back(std::move(draft));
+        make(draft);
       }
     }
     // Sorted through indices: assigning a YAML::Node rebinds the node it shares (yaml-cpp),
-    // so Drafts are never assigned or swapped.
-    std::vector<std::size_t> order(drafts.size());
+    // so the origins are never assigned or swapped.
+    std::vector<std::size_t> order(made_.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return drafts[a].episode.id < drafts[b].episode.id;
+      return made_[a].episode.id < made_[b].episode.id;
     });
     for (std::size_t i = 1; i < order.size(); ++i) {
-      const Draft& draft = drafts[order[i]];
-      if (draft.episode.id == drafts[order[i - 1]].episode.id) {
-        context_.fail_at(draft.origin, "two episodes are named '" + draft.episode.id +
-                                           "' (values that read alike?)");
+      const Made& made = made_[order[i]];
+      if (made.episode.id == made_[order[i - 1]].episode.id) {
+        context_.fail_at(made.origin, "two episodes are named '" + made.episode.id +
+                                          "' (values that read alike?)");
       }
     }
     std::string all;
     for (const std::size_t i : order) {
-      Draft& draft = drafts[i];
-      // No wall-clock step times: an episode's summary is then the same on every run.
-      internal::assign_path(draft.tree, {"sim", "record_step_time"}, YAML::Node("false"));
-      internal::assign_path(draft.tree, {"name"}, YAML::Node(draft.episode.id));
-      internal::assign_path(draft.tree, {"description"},
-                            YAML::Node(describe(suite.name, draft.episode)));
-      draft.episode.yaml = internal::yaml_text(draft.tree);
-      check_episode(draft);
-      draft.tree.reset();  // its pool goes now, not with the suite
-      all += draft.episode.id;
+      Episode& episode = made_[i].episode;
+      all += episode.id;
       all += '\0';
-      all += draft.episode.yaml;
+      all += episode.yaml;
       all += '\0';
-      suite.episodes.push_back(std::move(draft.episode));
+      suite.episodes.push_back(std::move(episode));
     }
     suite.fingerprint = fingerprint_text(all);
     return suite;
@@ -332,8 +333,7 @@ class SuiteLoader {
     return out;
   }
 
-  void add_scene(const internal::SceneSource& scene, const std::vector<std::size_t>& point,
-                 std::vector<Draft>& drafts) {
+  void add_scene(const internal::SceneSource& scene, const std::vector<std::size_t>& point) {
     // The settings of this point, once (the windows and every leg start from them).
     const YAML::Node settings = overridden(own_copy(base_absolute_), point);
     // The windows depend on the settings (v_max, the barrier) only: found once per set.
@@ -376,6 +376,12 @@ class SuiteLoader {
     const double spacing = times.size() > 1 ? times[1] - times[0] : 2.0 * kMaxStartShift;
     const double shift = std::min(kMaxStartShift, 0.5 * spacing - 0.1);
     const double last_start = scene.extent.last_time - task.duration;
+    // Every episode replaces the same parts of the settings (world, starts, people,
+    // specification, guiding phase, duration; make_guiding_episode overwrites each in place),
+    // so they are replaced once here, and each episode copies a tree without the base
+    // scenario's world and people: copying the settings was a quarter of the loading.
+    YAML::Node leg_base = own_copy(settings);
+    internal::make_guiding_episode(leg_base, scene, legs.front(), times.front(), task);
     for (const GuidingLeg& leg : legs) {
       const double degrees = leg.direction * 180.0 / std::numbers::pi;
       for (const double spread : times) {
@@ -387,7 +393,7 @@ class SuiteLoader {
         Draft draft;
         draft.guiding = true;
         draft.origin = scene.node;
-        YAML::Node tree = own_copy(settings);
+        YAML::Node tree = own_copy(leg_base);
         internal::make_guiding_episode(tree, scene, leg, start, task);
         draft.tree.reset(overridden(tree, point));
         const long rounded_degrees = std::lround(degrees) % 360;
@@ -399,9 +405,22 @@ class SuiteLoader {
              internal::value_text(internal::number_node(std::round(degrees * 100.0) / 100.0))},
             {"start_s", internal::value_text(internal::number_node(start))}};
         finish_draft(draft, point);
-        drafts.push_back(std::move(draft));
+        make(draft);
       }
     }
+  }
+
+  // The episode's last keys, its text, its check; its tree goes now, not with the suite.
+  void make(Draft& draft) {
+    // No wall-clock step times: an episode's summary is then the same on every run.
+    internal::assign_path(draft.tree, {"sim", "record_step_time"}, YAML::Node("false"));
+    internal::assign_path(draft.tree, {"name"}, YAML::Node(draft.episode.id));
+    internal::assign_path(draft.tree, {"description"},
+                          YAML::Node(describe(suite_name_, draft.episode)));
+    draft.episode.yaml = internal::yaml_text(draft.tree);
+    check_episode(draft);
+    draft.tree.reset();
+    made_.push_back(Made{std::move(draft.episode), draft.origin});
   }
 
   // The vary parameters: into the id, the parameters and the group.
@@ -471,6 +490,8 @@ class SuiteLoader {
   std::vector<ScenarioSource> scenario_sources_;
   std::vector<VaryKey> vary_;
   std::map<std::string, internal::GuidingTask> tasks_;
+  std::string suite_name_;  ///< for the episodes' descriptions
+  std::vector<Made> made_;  ///< in the order made; sorted by id at the end
 };
 
 }  // namespace

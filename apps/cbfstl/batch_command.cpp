@@ -59,7 +59,7 @@ int run_batch(const BatchArguments& args) {
   }
   if (out.empty()) return 0;
 
-  std::filesystem::create_directories(out / "episodes");
+  std::filesystem::create_directories(records_dir(out));
   io::write_file_atomically(out / "suite.json", suite_stamp_json(stamp));
   // Resume: an episode with a record is done, whatever its outcome.
   std::vector<const io::Episode*> pending;

@@ -41,7 +41,7 @@ int merge_batches(const std::vector<std::filesystem::path>& dirs,
   }
   check_out_dir(out, merged);
 
-  std::filesystem::create_directories(out / "episodes");
+  std::filesystem::create_directories(records_dir(out));
   io::write_file_atomically(out / "suite.json", suite_stamp_json(merged));
   for (const auto& [id, record] : records) {
     const std::filesystem::path run = record.dir / "runs" / id;
@@ -53,9 +53,11 @@ int merge_batches(const std::vector<std::filesystem::path>& dirs,
                             std::filesystem::copy_options::recursive |
                                 std::filesystem::copy_options::overwrite_existing);
     }
-    // The record last: it commits the episode, as in a run.
-    io::write_file_atomically(episode_path(out, id), record.text);
+    // The record last: it commits the episode, as in a run (and its name is synced with the
+    // others', as in a run).
+    io::write_file_atomically_unsynced_name(episode_path(out, id), record.text);
   }
+  io::sync_directory(records_dir(out));
   const std::vector<io::EpisodeResult> results = read_episode_results(out);
   write_aggregates(out, merged, results);
   fmt::print("merged {} of {} episodes of suite {} into {}\n", results.size(), merged.episodes,

@@ -99,13 +99,15 @@ void check_out_dir(const std::filesystem::path& dir, const SuiteStamp& stamp) {
   }
 }
 
+std::filesystem::path records_dir(const std::filesystem::path& dir) { return dir / "episodes"; }
+
 std::filesystem::path episode_path(const std::filesystem::path& dir, const std::string& id) {
-  return dir / "episodes" / (id + ".json");
+  return records_dir(dir) / (id + ".json");
 }
 
 std::vector<io::EpisodeResult> read_episode_results(const std::filesystem::path& dir) {
   std::vector<io::EpisodeResult> results;
-  const std::filesystem::path episodes = dir / "episodes";
+  const std::filesystem::path episodes = records_dir(dir);
   std::error_code ec;
   if (!std::filesystem::is_directory(episodes, ec)) return results;
   for (const auto& entry : std::filesystem::directory_iterator(episodes)) {

@@ -43,6 +43,9 @@ struct SuiteStamp {
 /// `out/suite.json: holds the results of another suite ...`. Writes nothing.
 void check_out_dir(const std::filesystem::path& dir, const SuiteStamp& stamp);
 
+/// DIR/episodes/: the episodes' records.
+[[nodiscard]] std::filesystem::path records_dir(const std::filesystem::path& dir);
+
 /// DIR/episodes/ID.json.
 [[nodiscard]] std::filesystem::path episode_path(const std::filesystem::path& dir,
                                                  const std::string& id);

@@ -23,6 +23,9 @@
 namespace cbfstl::app {
 namespace {
 
+/// How long a committed record's name may wait for its directory's fsync.
+constexpr std::chrono::seconds kSyncInterval{1};
+
 std::string clock_text(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60)
@@ -51,8 +54,11 @@ io::EpisodeResult run_one(const io::Episode& episode, const BatchRunSettings& se
   } catch (const std::exception& e) {
     result = io::failed_episode(episode, e.what());
   }
-  io::write_file_atomically(episode_path(settings.out, episode.id),
-                            io::episode_result_json(result));
+  // The record is complete on disk before its name appears; the name is made durable by the
+  // directory syncs of run_episodes (a directory fsync per record cost as much CPU time as
+  // the record's own, and most of the batch's wall time at -j 1).
+  io::write_file_atomically_unsynced_name(episode_path(settings.out, episode.id),
+                                          io::episode_result_json(result));
   return result;
 }
 
@@ -109,9 +115,14 @@ BatchRunCounts run_episodes(const std::vector<const io::Episode*>& pending, std:
     return fmt::format("batch: {}/{} done, {} failed, elapsed {}, ETA {}", done_before + counts.ran,
                        total, counts.failed, clock_text(elapsed), eta);
   };
+  // The records' names are made durable (against a power loss; a killed process loses no
+  // renamed record) at most once per kSyncInterval while the episodes run, and at the end.
+  const std::filesystem::path records = records_dir(settings.out);
   {
     std::unique_lock lock(mutex);
     auto printed = start;
+    auto synced = start;
+    std::size_t synced_ran = 0;
     while (workers > 0) {
       if (tty) fmt::print(stderr, "\r{}\x1b[K", line());
       changed.wait_for(lock, interval);
@@ -120,9 +131,17 @@ BatchRunCounts run_episodes(const std::vector<const io::Episode*>& pending, std:
         fmt::print(stderr, "{}\n", line());
         printed = now;
       }
+      if (counts.ran != synced_ran && now - synced >= kSyncInterval) {
+        synced_ran = counts.ran;
+        synced = now;
+        lock.unlock();
+        io::sync_directory(records);
+        lock.lock();
+      }
     }
   }
   for (std::thread& thread : threads) thread.join();
+  io::sync_directory(records);
   if (tty) {
     fmt::print(stderr, "\r{}\x1b[K\n", line());
   } else {

@@ -137,6 +137,19 @@ TEST_F(IoAtomicFile, AFailedRenameRemovesTheTemporary) {
   EXPECT_TRUE(fs::is_directory(dir_ / "events.json"));
 }
 
+TEST_F(IoAtomicFile, TheUnsyncedNameVariantWritesTheSameWay) {
+  put(dir_ / "r.json", "an older record");
+  write_file_atomically_unsynced_name(dir_ / "r.json", std::string_view("{\"id\": 1}\n"));
+  write_file_atomically_unsynced_name(dir_ / "s.json", std::string_view("{}\n"));
+  sync_directory(dir_);
+  EXPECT_EQ(read(dir_ / "r.json"), "{\"id\": 1}\n");
+  EXPECT_EQ(read(dir_ / "s.json"), "{}\n");
+  EXPECT_EQ(entries(), (std::vector<std::string>{"r.json", "s.json"}));
+  // Its failures are those of write_file_atomically: nothing left behind.
+  EXPECT_THROW(write_file_atomically_unsynced_name(dir_ / "missing" / "t.json", "{}"), Error);
+  EXPECT_EQ(entries(), (std::vector<std::string>{"r.json", "s.json"}));
+}
+
 TEST(IoAtomicFileName, TheTemporaryIsBesideTheTargetAndNamedByThePid) {
   EXPECT_EQ(temporary_path("out/trace.csv"),
             fs::path("out/trace.csv.tmp." + std::to_string(::getpid())));

@@ -106,27 +106,9 @@ class TemporaryFile {
   bool renamed_ = false;
 };
 
-// Makes the rename itself durable. Best effort: the new content is already complete and in
-// place, and some file systems do not support syncing a directory.
-void sync_directory(const std::filesystem::path& target) {
-  std::filesystem::path directory = target.parent_path();
-  if (directory.empty()) directory = ".";
-  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  static_cast<void>(::fsync(fd));
-  ::close(fd);
-}
-
-}  // namespace
-
-std::filesystem::path temporary_path(const std::filesystem::path& path) {
-  std::filesystem::path temporary = path;
-  temporary += ".tmp." + std::to_string(::getpid());
-  return temporary;
-}
-
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(std::ostream&)>& write) {
+// The temporary file written, synced and renamed over `path`.
+void write_and_rename(const std::filesystem::path& path,
+                      const std::function<void(std::ostream&)>& write) {
   TemporaryFile file(path, temporary_path(path));
   FdBuffer buffer(file.fd());
   std::ostream out(&buffer);
@@ -137,13 +119,43 @@ void write_file_atomically(const std::filesystem::path& path,
               buffer.error() != 0 ? buffer.error() : EIO);
   }
   file.commit();
-  sync_directory(path);
+}
+
+std::function<void(std::ostream&)> content_writer(std::string_view content) {
+  return [content](std::ostream& out) {
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  };
+}
+
+}  // namespace
+
+std::filesystem::path temporary_path(const std::filesystem::path& path) {
+  std::filesystem::path temporary = path;
+  temporary += ".tmp." + std::to_string(::getpid());
+  return temporary;
+}
+
+void sync_directory(const std::filesystem::path& directory) {
+  const std::filesystem::path name = directory.empty() ? "." : directory;
+  const int fd = ::open(name.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  static_cast<void>(::fsync(fd));
+  ::close(fd);
+}
+
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& write) {
+  write_and_rename(path, write);
+  sync_directory(path.parent_path());
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  write_file_atomically(path, [content](std::ostream& out) {
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-  });
+  write_file_atomically(path, content_writer(content));
+}
+
+void write_file_atomically_unsynced_name(const std::filesystem::path& path,
+                                         std::string_view content) {
+  write_and_rename(path, content_writer(content));
 }
 
 }  // namespace cbfstl::io

@@ -1,6 +1,5 @@
 #include "cbfstl/io/outputs/run_directory.hpp"
 
-#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -11,6 +10,7 @@
 #include <system_error>
 
 #include "cbfstl/error.hpp"
+#include "cbfstl/io/outputs/atomic_file.hpp"
 
 namespace cbfstl::io {
 namespace {
@@ -38,13 +38,6 @@ bool is_stale(const std::string& file_name, const std::string& prefix) {
     return false;
   }
   return kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
-}
-
-void sync_directory(const std::filesystem::path& dir) {
-  const int fd = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;  // durability only: the renames are done
-  (void)fsync(fd);
-  (void)close(fd);
 }
 
 }  // namespace

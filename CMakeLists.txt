@@ -50,7 +50,8 @@ if(CBFSTL_SANITIZE)
 endif()
 
 # The library, one static library per module; dependencies point one way:
-# model, qp <- cbf <- control; stl; control, stl <- sim <- io <- report, video <- apps.
+# model, qp <- cbf <- control; stl; control, stl <- sim <- io <- report, video <- apps; io is
+# four libraries in its own order (src/io/CMakeLists.txt) that cbfstl::io links as one.
 # A plain variable, not a cache entry: a cached list would keep an existing build directory
 # on the modules it was first configured with.
 set(CBFSTL_MODULES model qp stl cbf control sim)

@@ -49,3 +49,26 @@ function(cbfstl_add_module name)
   set_property(GLOBAL PROPERTY CBFSTL_MODULE_PACKAGES_${name} ${ARG_PACKAGES})
   set_property(GLOBAL PROPERTY CBFSTL_MODULE_PKG_CONFIG_${name} ${ARG_PKG_CONFIG})
 endfunction()
+
+# cbfstl_add_module_set(NAME PARTS part...)
+# A module built as several libraries, cbfstl_NAME_part each (cbfstl_add_module, defined
+# before this): defines the interface library cbfstl_NAME, aliased and exported as
+# cbfstl::NAME, that links them all, so that a consumer of the whole module (and the
+# package component NAME, whose headers are include/cbfstl/NAME/) names one target.
+function(cbfstl_add_module_set name)
+  cmake_parse_arguments(ARG "" "" "PARTS" ${ARGN})
+  set(target cbfstl_${name})
+  add_library(${target} INTERFACE)
+  add_library(cbfstl::${name} ALIAS ${target})
+  set(uses "")
+  foreach(part IN LISTS ARG_PARTS)
+    target_link_libraries(${target} INTERFACE cbfstl::${name}_${part})
+    list(APPEND uses ${name}_${part})
+  endforeach()
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY CBFSTL_MODULE_TARGETS ${target})
+  set_property(GLOBAL APPEND PROPERTY CBFSTL_MODULES_BUILT ${name})
+  set_property(GLOBAL PROPERTY CBFSTL_MODULE_USES_${name} ${uses})
+  set_property(GLOBAL PROPERTY CBFSTL_MODULE_PACKAGES_${name} "")
+  set_property(GLOBAL PROPERTY CBFSTL_MODULE_PKG_CONFIG_${name} "")
+endfunction()

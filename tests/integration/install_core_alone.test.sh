@@ -42,6 +42,8 @@ cmake --install "$work/core" --prefix "$work/prefix" >/dev/null
 for module in model qp stl cbf control sim; do
   [ -f "$work/prefix/lib/libcbfstl_$module.a" ] || fail "libcbfstl_$module.a not installed"
 done
+installed_io=$(find "$work/prefix/lib" -name 'libcbfstl_io*.a' | head -1)
+[ -z "$installed_io" ] || fail "$installed_io installed"
 for module in io report video; do
   [ ! -e "$work/prefix/lib/libcbfstl_$module.a" ] || fail "libcbfstl_$module.a installed"
   [ ! -e "$work/prefix/include/cbfstl/$module" ] || fail "include/cbfstl/$module installed"

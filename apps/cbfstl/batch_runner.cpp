@@ -55,8 +55,8 @@ io::EpisodeResult run_one(const io::Episode& episode, const BatchRunSettings& se
     result = io::failed_episode(episode, e.what());
   }
   // The record is complete on disk before its name appears; the name is made durable by the
-  // directory syncs of run_episodes (a directory fsync per record cost as much CPU time as
-  // the record's own, and most of the batch's wall time at -j 1).
+  // directory syncs of run_episodes (a directory fsync per record cost about as much CPU time
+  // as the record's own fsync, and about a second of wall time per 320 records).
   io::write_file_atomically_unsynced_name(episode_path(settings.out, episode.id),
                                           io::episode_result_json(result));
   return result;

@@ -41,7 +41,7 @@ inline constexpr Swatch kObstacle{"obstacle", kIdle, "obstacle"};
 inline constexpr Swatch kWall{"wall", 0x343a40, "wall"};
 inline constexpr Swatch kPlace{"place", 0x2b8a3e, "place"};
 inline constexpr Swatch kRegion{"region", 0x1098ad, "region"};
-// The field-of-view wedge, by sim::user_view of the row the run recorded.
+// The field-of-view wedge, by the row's user.in_view (the view the run recorded).
 inline constexpr Swatch kInView{"inView", kGood, "user in view"};
 inline constexpr Swatch kOutOfView{"outOfView", kBad, "user not in view"};
 inline constexpr Swatch kNotDetected{"notDetected", 0xadb5bd, "user not detected yet"};

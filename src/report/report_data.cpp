@@ -9,7 +9,10 @@
 #include <string_view>
 #include <vector>
 
-#include "cbfstl/sim/user_view.hpp"
+#include "cbfstl/error.hpp"
+#include "cbfstl/io/outputs/events_json.hpp"
+#include "cbfstl/io/outputs/plain_json.hpp"
+#include "cbfstl/io/outputs/scene_json.hpp"
 #include "report/number_text.hpp"
 
 namespace cbfstl::report {
@@ -208,28 +211,6 @@ void append_series(Sink& sink, const stl::Trace& trace, const ReportLimits& limi
   sink.text() += "}}";
 }
 
-// The user is in view (sim::user_view): inside the sector and, with the band, within it.
-std::vector<double> in_view(const stl::Trace& trace, const nlohmann::json& fov,
-                            std::span<const std::size_t> rows) {
-  const auto h1 = column_of(trace, "fov.h1");
-  const auto h2 = column_of(trace, "fov.h2");
-  const Column distance = *column_of(trace, "user.distance");
-  const bool band = fov.value("distance_band", false);
-  const auto bound = [&](const char* key, double fallback) {
-    return fov.contains(key) && fov[key].is_number() ? fov[key].get<double>() : fallback;
-  };
-  const double near = bound("min_distance", 0.0);
-  const double far = bound("max_distance", std::numeric_limits<double>::infinity());
-  const sim::ViewBand view_band = band ? sim::ViewBand{near, far} : sim::ViewBand{};
-  std::vector<double> flags;
-  for (const std::size_t r : rows) {
-    // Without the FOV columns the user is never in the sector (as a NaN row).
-    const bool in_view = h1 && h2 && sim::user_in_view((*h1)[r], (*h2)[r], distance[r], view_band);
-    flags.push_back(in_view ? 1.0 : 0.0);
-  }
-  return flags;
-}
-
 void append_entity(Sink& sink, const stl::Trace& trace, std::span<const std::size_t> rows,
                    const std::vector<std::pair<std::string, std::string>>& fields,
                    NumberQuantum q) {
@@ -281,13 +262,17 @@ void append_frames(Sink& sink, const io::RunData& run, const ReportLimits& limit
                 kMillimetre);
   sink.text().pop_back();  // reopen the user object to add the view flag
   sink.text() += ',';
-  append_array(sink, "in_view", in_view(trace, run.scene["fov"], picked), kSignificant);
+  // The view the run recorded (trace.csv's user.in_view; read_run_data computes it for a run
+  // directory older than the column).
+  const auto in_view = column_of(trace, "user.in_view");
+  if (!in_view) throw Error("report: the run's trace has no column 'user.in_view'");
+  append_rows(sink, "in_view", *in_view, picked, kSignificant);
   sink.text() += "}}";
 }
 
 void append_crowd(Sink& sink, const io::RunData& run, const ReportLimits& limits) {
   const stl::Trace& people = run.people;
-  const std::size_t count = run.scene["pedestrians"].size();
+  const std::size_t count = run.scene.pedestrians.size();
   std::size_t stride = 1;
   const std::vector<std::size_t> picked = frame_rows(
       people.size(), limits.max_pedestrian_samples / std::max<std::size_t>(1, count), stride);
@@ -295,8 +280,8 @@ void append_crowd(Sink& sink, const io::RunData& run, const ReportLimits& limits
   append_rows(sink, "time", people.times(), picked, kTime);
   sink.text() += ",\"people\":[";
   bool first = true;
-  for (const nlohmann::json& pedestrian : run.scene["pedestrians"]) {
-    const std::string name = pedestrian.value("name", "");
+  for (const io::ScenePedestrian& pedestrian : run.scene.pedestrians) {
+    const std::string& name = pedestrian.name;
     const Column present = *column_of(people, name + ".present");
     sink.text() += first ? "{" : ",{";
     first = false;
@@ -315,9 +300,13 @@ void append_crowd(Sink& sink, const io::RunData& run, const ReportLimits& limits
 
 void write_data(Sink& sink, const io::RunData& run, const ReportLimits& limits) {
   std::string& out = sink.text();
-  out.append("{\"format\":\"cbfstl-report-data/1\",\"scene\":").append(run.scene.dump());
+  // The typed outputs as the files' values (keys sorted): the page reads them as it would the
+  // files.
+  out.append("{\"format\":\"cbfstl-report-data/1\",\"scene\":")
+      .append(io::plain_json(io::scene_document(run.scene)).dump());
   out.append(",\"summary\":").append(run.summary.dump());
-  out.append(",\"events\":").append(run.events.dump()).append(",");
+  out.append(",\"events\":").append(io::plain_json(io::events_document(run.events)).dump());
+  out.append(",");
   append_series(sink, run.trace, limits);
   sink.text() += ',';
   append_frames(sink, run, limits);

@@ -12,7 +12,6 @@ namespace cbfstl::sim {
 GuidedUserMetrics compute_guided_user(std::span<const TraceRecord> trace,
                                       const MetricsSettings& settings) {
   GuidedUserMetrics m;
-  const ViewBand band = settings.view_band();
   std::vector<double> distances;
   for (std::size_t k = 0; k < trace.size(); ++k) {
     const TraceRecord& r = trace[k];
@@ -20,7 +19,7 @@ GuidedUserMetrics compute_guided_user(std::span<const TraceRecord> trace,
     ++m.phase_steps;
     if (!std::isnan(r.user_distance)) distances.push_back(r.user_distance);
     const double duration = internal::record_duration(trace, k);
-    switch (user_view(r.fov_h1, r.fov_h2, r.user_distance, band)) {
+    switch (r.user_view) {
       case UserView::kInView:
         ++m.in_view_steps;
         continue;

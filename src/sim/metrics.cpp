@@ -18,9 +18,6 @@ void MetricsSettings::validate() const {
   check.positive("user_radius", user_radius);
   check.require(!std::isnan(view_from), "view_from", view_from, "must not be NaN");
   check.require(view_to >= view_from, "view_to", view_to, "must be >= view_from");
-  check.require(view_min_distance >= 0.0, "view_min_distance", view_min_distance, "must be >= 0");
-  check.require(view_max_distance >= view_min_distance, "view_max_distance", view_max_distance,
-                "must be >= view_min_distance");
   check.positive("standing_speed", standing_speed);
   check.positive("intimate_distance", intimate_distance);
   check.require(std::isfinite(personal_distance) && personal_distance >= intimate_distance,

@@ -38,6 +38,9 @@ Runner::Runner(control::Controller& controller, const Crowd& crowd,
       follower_(follower),
       detector_(detection),
       fov_(controller.settings().fov),
+      view_band_(view_band(controller.settings().fov.distance_band,
+                           controller.settings().fov.min_distance,
+                           controller.settings().fov.max_distance)),
       people_(static_cast<std::size_t>(crowd.size()) + 1) {
   settings_.validate();
 }
@@ -136,6 +139,7 @@ void Runner::step(int k, TraceRecord& record) noexcept {
   record.fov_h1 = written >= 1 ? fov_rows[0].h : kNaN;
   record.fov_h2 = written >= 2 ? fov_rows[1].h : kNaN;
   record.user_distance = cbf::FieldOfViewTerm::relative_position(robot_, user.position).norm();
+  record.user_view = user_view(record.fov_h1, record.fov_h2, record.user_distance, view_band_);
 
   record.stl_slack = result_.stl_slack;
   record.fov_slack = result_.fov_slack;

@@ -20,8 +20,8 @@ constexpr double kArrowHorizon = 1.0;  // [s]
 // Without a distance band the wedge is drawn this far (or to the detection range).
 constexpr double kDefaultWedgeLength = 3.0;  // [m]
 
-std::size_t trail_stride(const Scene& scene) {
-  return std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kTrailStep / scene.dt)));
+std::size_t trail_stride(const io::Scene& scene) {
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kTrailStep / scene.sim.dt)));
 }
 
 void trail(cairo_t* cr, const Layout& l, std::span<const double> x, std::span<const double> y,
@@ -65,11 +65,11 @@ void draw_trails(cairo_t* cr, const RunFiles& run, const Layout& l, const FrameS
 }
 
 void draw_fov(cairo_t* cr, const RunFiles& run, const Layout& l, const FrameSamples& s) {
-  const Scene& scene = run.scene();
+  const io::Scene& scene = run.scene();
   if (!scene.fov.enabled) return;
   const RunSignals& sig = run.signals();
   const std::size_t i = s.trace;
-  const bool inside = run.user_view(i) == sim::UserView::kInView;
+  const bool inside = run.user_in_view(i);
   const Rgb colour = inside ? palette::kInView : palette::kOutOfView;
   const double far = scene.fov.distance_band
                          ? scene.fov.max_distance
@@ -125,7 +125,7 @@ void velocity_arrow(cairo_t* cr, const Layout& l, double x, double y, double vx,
 }
 
 void draw_pedestrians(cairo_t* cr, const RunFiles& run, const Layout& l, const FrameSamples& s) {
-  const Scene& scene = run.scene();
+  const io::Scene& scene = run.scene();
   const RunSignals& sig = run.signals();
   for (std::size_t k = 0; k < sig.pedestrians.size(); ++k) {
     const PedestrianSignals& p = sig.pedestrians[k];
@@ -163,7 +163,7 @@ void draw_user(cairo_t* cr, const RunFiles& run, const Layout& l, const FrameSam
 }
 
 void draw_robot(cairo_t* cr, const RunFiles& run, const Layout& l, const FrameSamples& s) {
-  const Scene& scene = run.scene();
+  const io::Scene& scene = run.scene();
   const RunSignals& sig = run.signals();
   const std::size_t i = s.trace;
   const double x = sig.robot_x[i], y = sig.robot_y[i], theta = sig.robot_theta[i];

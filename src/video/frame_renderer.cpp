@@ -133,7 +133,7 @@ std::span<const std::uint8_t> FrameRenderer::bgra() const noexcept {
 int FrameRenderer::width() const noexcept { return impl_->layout.width; }
 int FrameRenderer::height() const noexcept { return impl_->layout.height; }
 
-std::array<double, 2> FrameRenderer::to_pixel(const Point& world) const noexcept {
+std::array<double, 2> FrameRenderer::to_pixel(const io::ScenePoint& world) const noexcept {
   return impl_->layout.px(world);
 }
 

@@ -30,7 +30,7 @@ struct TaskOutcome {
 
 /// Background, floor and grid, regions, obstacles, walls, places, names, scale bar, the
 /// panel's background: everything that does not move.
-void draw_scene(cairo_t* cr, const Scene& scene, const Layout& layout);
+void draw_scene(cairo_t* cr, const io::Scene& scene, const Layout& layout);
 
 /// Trails, FOV wedge, pedestrians, user and robot at `samples`. `trail_seconds` 0 = whole run.
 void draw_agents(cairo_t* cr, const RunFiles& run, const Layout& layout,

@@ -5,7 +5,7 @@
 
 namespace cbfstl::video::internal {
 
-Layout compute_layout(const Scene& scene, int width, int height) {
+Layout compute_layout(const io::Scene& scene, int width, int height) {
   Layout l;
   l.width = width;
   l.height = height;
@@ -20,12 +20,21 @@ Layout compute_layout(const Scene& scene, int width, int height) {
   // The bounds hold the paths of the centres; bodies and safety rings reach beyond them.
   double reach = scene.robot.radius + scene.robot.obstacle_margin;
   reach = std::max(reach, scene.user.radius);
-  for (const ScenePedestrian& p : scene.pedestrians) {
+  for (const io::ScenePedestrian& p : scene.pedestrians) {
     reach = std::max(reach, p.radius + scene.robot.person_margin);
   }
   const double pad_m = reach + 0.2;
-  const double x0 = scene.bounds_min[0] - pad_m, x1 = scene.bounds_max[0] + pad_m;
-  const double y0 = scene.bounds_min[1] - pad_m, y1 = scene.bounds_max[1] + pad_m;
+  l.floor_min = scene.bounds_min;
+  l.floor_max = scene.bounds_max;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (l.floor_max[axis] - l.floor_min[axis] < kMinFloorExtent) {
+      const double mid = 0.5 * (l.floor_max[axis] + l.floor_min[axis]);
+      l.floor_min[axis] = mid - 0.5 * kMinFloorExtent;
+      l.floor_max[axis] = mid + 0.5 * kMinFloorExtent;
+    }
+  }
+  const double x0 = l.floor_min[0] - pad_m, x1 = l.floor_max[0] + pad_m;
+  const double y0 = l.floor_min[1] - pad_m, y1 = l.floor_max[1] + pad_m;
   const double pad_px = 12.0 * l.ui;
   const double avail_w = std::max(1.0, l.map.w - 2.0 * pad_px);
   const double avail_h = std::max(1.0, l.map.h - 2.0 * pad_px);

@@ -4,9 +4,13 @@
 
 #include <array>
 
-#include "cbfstl/video/scene.hpp"
+#include "cbfstl/io/outputs/scene.hpp"
 
 namespace cbfstl::video::internal {
+
+// The smallest width and height of the floor shown [m]: a scene with nothing in it (or
+// everything on one line) still needs an area to show.
+inline constexpr double kMinFloorExtent = 2.0;
 
 struct Rect {
   double x = 0, y = 0, w = 0, h = 0;
@@ -21,14 +25,18 @@ struct Layout {
   double world_left = 0.0;    // world x at pixel x = origin_x [m]
   double world_top = 0.0;     // world y at pixel y = origin_y [m]
   double origin_x = 0.0, origin_y = 0.0;
+  // The floor drawn: the scene's bounds, widened to at least kMinFloorExtent each way [m].
+  io::ScenePoint floor_min{}, floor_max{};
 
   [[nodiscard]] std::array<double, 2> px(double x, double y) const noexcept {
     return {origin_x + (x - world_left) * scale, origin_y + (world_top - y) * scale};
   }
-  [[nodiscard]] std::array<double, 2> px(const Point& p) const noexcept { return px(p[0], p[1]); }
+  [[nodiscard]] std::array<double, 2> px(const io::ScenePoint& p) const noexcept {
+    return px(p[0], p[1]);
+  }
   [[nodiscard]] double len(double metres) const noexcept { return metres * scale; }
 };
 
-[[nodiscard]] Layout compute_layout(const Scene& scene, int width, int height);
+[[nodiscard]] Layout compute_layout(const io::Scene& scene, int width, int height);
 
 }  // namespace cbfstl::video::internal

@@ -23,8 +23,8 @@ class Columns {
 
 }  // namespace
 
-RunFiles::RunFiles(Scene scene, stl::Trace trace, stl::Trace people, const std::string& trace_name,
-                   const std::string& people_name)
+RunFiles::RunFiles(io::Scene scene, stl::Trace trace, stl::Trace people,
+                   const std::string& trace_name, const std::string& people_name)
     : scene_(std::move(scene)), trace_(std::move(trace)), people_(std::move(people)) {
   if (trace_.empty()) throw Error(trace_name + ": no samples: nothing to draw");
   const Columns column(trace_, trace_name);
@@ -42,9 +42,10 @@ RunFiles::RunFiles(Scene scene, stl::Trace trace, stl::Trace people, const std::
   s.fov_h1 = column("fov.h1");
   s.fov_h2 = column("fov.h2");
   s.user_distance = column("user.distance");
+  s.user_in_view = column("user.in_view");
   s.spec_clock = column("spec_clock");
   s.status = column("status");
-  for (const SceneTask& task : scene_.tasks) {
+  for (const io::SceneTask& task : scene_.tasks) {
     const std::string prefix = "task." + task.name + ".";
     s.tasks.push_back(
         {column(prefix + "active"), column(prefix + "done"), column(prefix + "robustness")});
@@ -56,7 +57,7 @@ RunFiles::RunFiles(Scene scene, stl::Trace trace, stl::Trace people, const std::
   }
   const Columns person(people_, people_name);
   s.people_time = people_.times();
-  for (const ScenePedestrian& p : scene_.pedestrians) {
+  for (const io::ScenePedestrian& p : scene_.pedestrians) {
     const std::string prefix = p.name + ".";
     s.pedestrians.push_back({person(prefix + "x"), person(prefix + "y"), person(prefix + "vx"),
                              person(prefix + "vy"), person(prefix + "present")});
@@ -64,17 +65,8 @@ RunFiles::RunFiles(Scene scene, stl::Trace trace, stl::Trace people, const std::
 }
 
 RunFiles::RunFiles(io::RunData run, const std::filesystem::path& dir)
-    : RunFiles(scene_from_json(run.scene, (dir / "scene.json").string()), std::move(run.trace),
-               std::move(run.people), (dir / "trace.csv").string(), (dir / "people.csv").string()) {
-}
-
-sim::UserView RunFiles::user_view(std::size_t row) const noexcept {
-  const SceneFov& fov = scene_.fov;
-  const sim::ViewBand band =
-      fov.distance_band ? sim::ViewBand{fov.min_distance, fov.max_distance} : sim::ViewBand{};
-  return sim::user_view(signals_.fov_h1[row], signals_.fov_h2[row], signals_.user_distance[row],
-                        band);
-}
+    : RunFiles(std::move(run.scene), std::move(run.trace), std::move(run.people),
+               (dir / "trace.csv").string(), (dir / "people.csv").string()) {}
 
 RunFiles load_run_files(const std::filesystem::path& dir) {
   return RunFiles(io::read_run_data(dir, io::RunDataParts::kSceneAndTraces), dir);

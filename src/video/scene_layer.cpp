@@ -10,7 +10,7 @@
 namespace cbfstl::video::internal {
 namespace {
 
-void polygon_path(cairo_t* cr, const Layout& l, const std::vector<Point>& vertices) {
+void polygon_path(cairo_t* cr, const Layout& l, const std::vector<io::ScenePoint>& vertices) {
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const auto [x, y] = l.px(vertices[i]);
     if (i == 0) {
@@ -22,11 +22,11 @@ void polygon_path(cairo_t* cr, const Layout& l, const std::vector<Point>& vertic
   cairo_close_path(cr);
 }
 
-void draw_floor(cairo_t* cr, const Scene& scene, const Layout& l) {
+void draw_floor(cairo_t* cr, const Layout& l) {
   set_colour(cr, palette::kBackground);
   cairo_paint(cr);
-  const auto [x0, y0] = l.px(scene.bounds_min[0], scene.bounds_max[1]);
-  const auto [x1, y1] = l.px(scene.bounds_max[0], scene.bounds_min[1]);
+  const auto [x0, y0] = l.px(l.floor_min[0], l.floor_max[1]);
+  const auto [x1, y1] = l.px(l.floor_max[0], l.floor_min[1]);
   cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
   set_colour(cr, palette::kFloor);
   cairo_fill(cr);
@@ -37,12 +37,12 @@ void draw_floor(cairo_t* cr, const Scene& scene, const Layout& l) {
   cairo_clip(cr);
   set_colour(cr, palette::kGrid);
   cairo_set_line_width(cr, 1.0);
-  for (double x = std::ceil(scene.bounds_min[0]); x <= scene.bounds_max[0]; x += 1.0) {
+  for (double x = std::ceil(l.floor_min[0]); x <= l.floor_max[0]; x += 1.0) {
     const double px = std::round(l.px(x, 0.0)[0]) + 0.5;
     cairo_move_to(cr, px, y0);
     cairo_line_to(cr, px, y1);
   }
-  for (double y = std::ceil(scene.bounds_min[1]); y <= scene.bounds_max[1]; y += 1.0) {
+  for (double y = std::ceil(l.floor_min[1]); y <= l.floor_max[1]; y += 1.0) {
     const double py = std::round(l.px(0.0, y)[1]) + 0.5;
     cairo_move_to(cr, x0, py);
     cairo_line_to(cr, x1, py);
@@ -51,9 +51,9 @@ void draw_floor(cairo_t* cr, const Scene& scene, const Layout& l) {
   cairo_restore(cr);
 }
 
-Point centroid(const std::vector<Point>& vertices) {
-  Point c{0.0, 0.0};
-  for (const Point& v : vertices) {
+io::ScenePoint centroid(const std::vector<io::ScenePoint>& vertices) {
+  io::ScenePoint c{0.0, 0.0};
+  for (const io::ScenePoint& v : vertices) {
     c[0] += v[0];
     c[1] += v[1];
   }
@@ -61,8 +61,8 @@ Point centroid(const std::vector<Point>& vertices) {
   return {c[0] / n, c[1] / n};
 }
 
-void draw_regions(cairo_t* cr, const Scene& scene, const Layout& l) {
-  for (const SceneRegion& region : scene.regions) {
+void draw_regions(cairo_t* cr, const io::Scene& scene, const Layout& l) {
+  for (const io::SceneRegion& region : scene.regions) {
     polygon_path(cr, l, region.vertices);
     set_colour(cr, palette::kRegion, 0.10);
     cairo_fill_preserve(cr);
@@ -74,9 +74,9 @@ void draw_regions(cairo_t* cr, const Scene& scene, const Layout& l) {
   }
 }
 
-void draw_obstacles(cairo_t* cr, const Scene& scene, const Layout& l) {
+void draw_obstacles(cairo_t* cr, const io::Scene& scene, const Layout& l) {
   cairo_set_line_width(cr, 1.5 * l.ui);
-  for (const SceneDisc& disc : scene.discs) {
+  for (const io::SceneDisc& disc : scene.discs) {
     const auto [x, y] = l.px(disc.center);
     circle(cr, x, y, l.len(disc.radius));
   }
@@ -89,7 +89,7 @@ void draw_obstacles(cairo_t* cr, const Scene& scene, const Layout& l) {
   // Walls are thin segments in the model; draw them at least 0.08 m wide so they read as walls.
   cairo_set_line_width(cr, std::max(3.0 * l.ui, l.len(0.08)));
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  for (const SceneSegment& wall : scene.walls) {
+  for (const io::SceneSegment& wall : scene.walls) {
     const auto [ax, ay] = l.px(wall.a);
     const auto [bx, by] = l.px(wall.b);
     cairo_move_to(cr, ax, ay);
@@ -100,9 +100,9 @@ void draw_obstacles(cairo_t* cr, const Scene& scene, const Layout& l) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
 }
 
-void draw_places(cairo_t* cr, const Scene& scene, const Layout& l) {
+void draw_places(cairo_t* cr, const io::Scene& scene, const Layout& l) {
   const double r = std::max(5.0 * l.ui, l.len(0.15));
-  for (const ScenePlace& place : scene.places) {
+  for (const io::ScenePlace& place : scene.places) {
     const auto [x, y] = l.px(place.x, place.y);
     // A ring with a tick along the place's heading (pixel angles turn the other way: y down).
     set_colour(cr, palette::kPlace);
@@ -117,15 +117,15 @@ void draw_places(cairo_t* cr, const Scene& scene, const Layout& l) {
   }
 }
 
-void draw_names(cairo_t* cr, const Scene& scene, const Layout& l) {
+void draw_names(cairo_t* cr, const io::Scene& scene, const Layout& l) {
   font(cr, 12.0 * l.ui, Weight::kBold);
   const double r = std::max(5.0 * l.ui, l.len(0.15));
-  for (const ScenePlace& place : scene.places) {
+  for (const io::ScenePlace& place : scene.places) {
     const auto [x, y] = l.px(place.x, place.y);
     halo_text(cr, place.name, x + r + 4.0 * l.ui, y - r - 2.0 * l.ui, palette::kPlace,
               palette::kFloor);
   }
-  for (const SceneRegion& region : scene.regions) {
+  for (const io::SceneRegion& region : scene.regions) {
     const auto [x, y] = l.px(centroid(region.vertices));
     cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_OBLIQUE, CAIRO_FONT_WEIGHT_NORMAL);
     halo_text(cr, region.name, x, y + 4.0 * l.ui, palette::kRegion, palette::kFloor,
@@ -159,11 +159,11 @@ void draw_scale_bar(cairo_t* cr, const Layout& l) {
 
 }  // namespace
 
-void draw_scene(cairo_t* cr, const Scene& scene, const Layout& l) {
+void draw_scene(cairo_t* cr, const io::Scene& scene, const Layout& l) {
   cairo_save(cr);
   cairo_rectangle(cr, l.map.x, l.map.y, l.map.w, l.map.h);
   cairo_clip(cr);
-  draw_floor(cr, scene, l);
+  draw_floor(cr, l);
   draw_regions(cr, scene, l);
   draw_obstacles(cr, scene, l);
   draw_places(cr, scene, l);

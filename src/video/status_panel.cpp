@@ -103,7 +103,7 @@ double draw_tasks(cairo_t* cr, const RunFiles& run, const Layout& l, const Frame
                   const std::vector<TaskOutcome>& outcomes, double x0, double x1, double y,
                   double y_max) {
   const double u = l.ui;
-  const Scene& scene = run.scene();
+  const io::Scene& scene = run.scene();
   const RunSignals& sig = run.signals();
   font(cr, 11.0 * u, Weight::kBold);
   set_colour(cr, palette::kTextDim);
@@ -111,7 +111,7 @@ double draw_tasks(cairo_t* cr, const RunFiles& run, const Layout& l, const Frame
 
   // One spec-clock axis for every task's window, so that their order in time can be seen.
   double axis_end = 0.0;
-  for (const SceneTask& task : scene.tasks) {
+  for (const io::SceneTask& task : scene.tasks) {
     if (!task.window) continue;
     const double b = (*task.window)[1];  // an open window counts with its start
     axis_end = std::max(axis_end, std::isfinite(b) ? b : (*task.window)[0]);
@@ -125,7 +125,7 @@ double draw_tasks(cairo_t* cr, const RunFiles& run, const Layout& l, const Frame
       text(cr, "+ " + std::to_string(scene.tasks.size() - k) + " more", x0, y + 18.0 * u);
       break;
     }
-    const SceneTask& task = scene.tasks[k];
+    const io::SceneTask& task = scene.tasks[k];
     const StatusStyle state = task_state(sig.tasks[k], outcomes[k], s.trace);
     y += 22.0 * u;
     // State pill, name, window.
@@ -274,7 +274,7 @@ void draw_status_panel(cairo_t* cr, const RunFiles& run, const Layout& l, const 
   status_row(cr, l, x0, value_x, y, "controller", controller_status(sig.status[s.trace]));
   if (run.scene().fov.enabled) {
     y += 22.0 * u;
-    const bool inside = run.user_view(s.trace) == sim::UserView::kInView;
+    const bool inside = run.user_in_view(s.trace);
     status_row(cr, l, x0, value_x, y, "user",
                inside ? StatusStyle{"in view", palette::kInView}
                       : StatusStyle{"not in view", palette::kOutOfView});

@@ -42,6 +42,7 @@ SampleRun sample_run(int steps) {
     const bool in_view = k < 20 || k >= 30;
     r.fov_h1 = in_view ? 0.3 : -0.2;
     r.fov_h2 = 0.4;
+    r.user_view = in_view ? sim::UserView::kInView : sim::UserView::kOutsideSector;
     r.status = k == 37 ? control::StepStatus::kRelaxed : control::StepStatus::kSolved;
     r.step_time_us = 10.0 + k;
     r.num_tasks = r.detected ? 1 : 0;  // no task entry before the clock starts
@@ -72,7 +73,7 @@ void write_sample_run(const SampleRun& run, const std::filesystem::path& dir) {
   scene.tasks = {{"reach", "eventually[0,1] (x > 0.4)", std::array<double, 2>{0.0, 1.0}}};
   scene.spec_start = 0.1;
   scene.people = &people;
-  io::write_scene_json(dir / "scene.json", scene, run.trace);
+  io::write_scene_json(dir / "scene.json", io::make_scene(scene, run.trace));
 }
 
 std::filesystem::path fresh_directory(const std::string& name) {

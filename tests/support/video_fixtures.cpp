@@ -55,7 +55,7 @@ std::string video_scene_json() {
 std::string video_trace_csv() {
   std::ostringstream out;
   out << "time,robot.x,robot.y,robot.theta,robot.speed,robot.vx,robot.vy,robot.omega,"
-         "user.x,user.y,user.vx,user.vy,user.heading,user.distance,user.detected,"
+         "user.x,user.y,user.vx,user.vy,user.heading,user.distance,user.detected,user.in_view,"
          "fov.h1,fov.h2,status,spec_clock,"
          "task.reach.active,task.reach.gamma,task.reach.robustness,task.reach.done,"
          "task.stay.active,task.stay.gamma,task.stay.robustness,task.stay.done\n";
@@ -66,9 +66,9 @@ std::string video_trace_csv() {
     const bool stay_done = t >= 3.5 - 1e-9;
     out << t << ',' << F::robot_x(t) << ',' << F::kRobotY << ",0,2,2,0,0,"
         << F::robot_x(t) - F::kUserLag << ',' << F::kRobotY << ",2,0,0," << F::kUserLag << ",1,"
-        << (in_view ? 0.8 : -0.5) << ",0.8," << (in_view ? 0 : 1) << ',' << t << ','
-        << (t >= 0.5 && !reach_done ? 1 : 0) << ",-1," << (reach_done ? 0.2 : -1.0) << ','
-        << (reach_done ? 1 : 0) << ',' << (t >= 1.0 && !stay_done ? 1 : 0) << ",-inf,"
+        << (in_view ? 1 : 0) << ',' << (in_view ? 0.8 : -0.5) << ",0.8," << (in_view ? 0 : 1) << ','
+        << t << ',' << (t >= 0.5 && !reach_done ? 1 : 0) << ",-1," << (reach_done ? 0.2 : -1.0)
+        << ',' << (reach_done ? 1 : 0) << ',' << (t >= 1.0 && !stay_done ? 1 : 0) << ",-inf,"
         << (stay_done ? -0.4 : 0.1) << ',' << (stay_done ? 1 : 0) << '\n';
   }
   return out.str();

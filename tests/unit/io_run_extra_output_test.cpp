@@ -11,6 +11,7 @@
 #include "cbfstl/io/outputs/run_data.hpp"
 #include "cbfstl/io/run/run.hpp"
 #include "cbfstl/io/scenario/scenario.hpp"
+#include "support/run_data_equality.hpp"
 
 namespace cbfstl::io {
 namespace {
@@ -46,8 +47,8 @@ TEST_F(RunExtraOutput, IsCalledOnceWithTheRunsFinalData) {
   std::size_t rows = 0;
   std::size_t people_rows = 0;
   nlohmann::json summary;
-  nlohmann::json events;
-  nlohmann::json scene;
+  std::vector<Event> events;
+  Scene scene;
   options_.extra_output = [&](const RunData& data) {
     ++calls;
     rows = data.trace.size();
@@ -67,22 +68,21 @@ TEST_F(RunExtraOutput, IsCalledOnceWithTheRunsFinalData) {
   EXPECT_EQ(files.people.size(), people_rows);
   EXPECT_EQ(files.people.size(), rows);
   EXPECT_EQ(files.summary, summary);
-  EXPECT_EQ(files.events, events);
+  cbfstl::testing::expect_same_events(events, files.events);
   EXPECT_EQ(files.scene, scene);
   EXPECT_FALSE(summary.empty());
   EXPECT_TRUE(only_final_files());
 }
 
 TEST_F(RunExtraOutput, TheDataEqualsTheFilesEvenForInvalidUtf8) {
-  // The JSON outputs are kept as documents, not parsed back from their text: their values must
-  // still be what the files read back, a name that is not UTF-8 replaced alike.
+  // The outputs are kept typed, not parsed back from their text: their values must still be
+  // what the files read back, a name that is not UTF-8 replaced alike.
   scenario_.name = "bad \xff\xfe name \xe2\x82";
   options_.duration = 2.0;
   const RunOutcome outcome = run_scenario(scenario_, options_);
   const RunData files = read_run_data(dir_);
-  EXPECT_EQ(files.summary, outcome.data.summary);
-  EXPECT_EQ(files.events, outcome.data.events);
-  EXPECT_EQ(files.scene, outcome.data.scene);
+  cbfstl::testing::expect_same_run_data(outcome.data, files);
+  EXPECT_NE(outcome.data.scene.scenario.find("\xef\xbf\xbd"), std::string::npos);
   const std::string name = outcome.data.summary["scenario"];
   EXPECT_EQ(name.find('\xff'), std::string::npos);
   EXPECT_NE(name.find("\xef\xbf\xbd"), std::string::npos);  // U+FFFD

@@ -54,8 +54,8 @@ TEST(IoRunStages, EveryConsumerReadsTheOneRobotAndUserRadius) {
   EXPECT_EQ(evaluated.metrics.robot_radius, 0.42);
   EXPECT_EQ(evaluated.metrics.user_radius, 0.31);
   // And so do the viewers.
-  EXPECT_EQ(evaluated.scene["robot"]["radius"], 0.42);
-  EXPECT_EQ(evaluated.scene["user"]["radius"], 0.31);
+  EXPECT_EQ(evaluated.outcome.data.scene.robot.radius, 0.42);
+  EXPECT_EQ(evaluated.outcome.data.scene.user.radius, 0.31);
 }
 
 TEST(IoRunStages, WritingIsJobsGivenToTheCallersRunner) {

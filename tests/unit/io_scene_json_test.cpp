@@ -1,6 +1,6 @@
 // scene.json: the world's geometry, names, the robot's and the user's sizes and margins, the
 // FOV sector, pedestrians and tasks as the run used them, the bounds of everything that moved,
-// and null for non-finite numbers.
+// and null for non-finite numbers; and read back into the same typed scene.
 
 #include <gtest/gtest.h>
 
@@ -58,7 +58,8 @@ sim::Trace robot_path() {
 
 TEST(IoSceneJson, DescribesTheWorld) {
   const Scenario scenario = small_scenario();
-  const auto scene = nlohmann::json::parse(scene_json(input_for(scenario), robot_path()));
+  const auto scene =
+      nlohmann::json::parse(scene_json(make_scene(input_for(scenario), robot_path())));
   EXPECT_EQ(scene["format"], "cbfstl-scene/1");
   EXPECT_EQ(scene["scenario"], "small");
   const auto& world = scene["world"];
@@ -79,7 +80,8 @@ TEST(IoSceneJson, DescribesTheWorld) {
 
 TEST(IoSceneJson, BoundsHoldTheGeometryAndEverythingThatMoved) {
   const Scenario scenario = small_scenario();
-  const auto scene = nlohmann::json::parse(scene_json(input_for(scenario), robot_path()));
+  const auto scene =
+      nlohmann::json::parse(scene_json(make_scene(input_for(scenario), robot_path())));
   const auto& bounds = scene["world"]["bounds"];
   // Robot (radius 0.3) down to y = -2.3; the walker (radius 0.3) out to x = 12.3; walls to y = 6.
   EXPECT_NEAR(bounds["min"][0].get<double>(), 0.0, 1e-12);
@@ -93,7 +95,8 @@ TEST(IoSceneJson, RobotUserFovPedestriansTasksAndSim) {
   // Not the defaults: the scene must read the robot's and the user's one radius.
   scenario.controller.robot_radius = 0.35;
   scenario.user.follower.radius = 0.3;
-  const auto scene = nlohmann::json::parse(scene_json(input_for(scenario), robot_path()));
+  const auto scene =
+      nlohmann::json::parse(scene_json(make_scene(input_for(scenario), robot_path())));
   const auto& robot = scene["robot"];
   EXPECT_EQ(robot["model"], "omni3");
   EXPECT_EQ(robot["radius"], 0.35);
@@ -133,7 +136,7 @@ TEST(IoSceneJson, AbsentValuesAreNull) {
   SceneInput in = input_for(scenario);
   in.spec_start.reset();  // never detected
   in.tasks = {{"free", "always (x > 0)", std::nullopt}};
-  const auto scene = nlohmann::json::parse(scene_json(in, {}));
+  const auto scene = nlohmann::json::parse(scene_json(make_scene(in, {})));
   EXPECT_TRUE(scene["spec_start"].is_null());
   EXPECT_TRUE(scene["robot"]["wheel_limit"].is_null());
   EXPECT_EQ(scene["robot"]["model"], "single_integrator");
@@ -144,10 +147,31 @@ TEST(IoSceneJson, AnEmptyWorldHasZeroBoundsAndNoScenarioIsAnError) {
   Scenario empty;
   SceneInput in;
   in.scenario = &empty;
-  const auto scene = nlohmann::json::parse(scene_json(in, {}));
+  const auto scene = nlohmann::json::parse(scene_json(make_scene(in, {})));
   EXPECT_EQ(scene["world"]["bounds"]["min"], nlohmann::json::array({0, 0}));
   EXPECT_TRUE(scene["pedestrians"].empty());
-  EXPECT_THROW((void)scene_json(SceneInput{}, {}), Error);
+  EXPECT_THROW((void)make_scene(SceneInput{}, {}), Error);
+}
+
+// The typed scene survives its file: every field the writer writes reads back equal (Scene's
+// operator== compares them all), with none values and an open window among them.
+TEST(IoSceneJson, ReadsBackIntoTheSameScene) {
+  Scenario scenario = small_scenario();
+  scenario.controller.max_speed = kInf;  // no cap: none
+  SceneInput in = input_for(scenario);
+  in.controller.max_speed = kInf;
+  const Scene written = make_scene(in, robot_path());
+  ASSERT_FALSE(written.robot.max_speed.has_value());
+  ASSERT_EQ((*written.tasks[1].window)[1], kInf);
+  const Scene read = parse_scene_json(scene_json(written), "scene.json");
+  EXPECT_EQ(read, written);
+  EXPECT_EQ(read.sim.seed, 9u);
+  EXPECT_EQ(read.robot.num_inputs, 3);
+
+  in.spec_start.reset();
+  scenario.robot.model = RobotModelKind::kSingleIntegrator;
+  const Scene bare = make_scene(in, {});
+  EXPECT_EQ(parse_scene_json(scene_json(bare), "scene.json"), bare);
 }
 
 }  // namespace

@@ -52,6 +52,7 @@ sim::Trace two_records() {
   a.term_rows = {1, 0, 0, 0, 0};
   a.fov_h1 = 0.75;
   a.fov_h2 = -0.125;
+  a.user_view = sim::UserView::kOutsideSector;
   a.status = control::StepStatus::kSolved;
   a.num_active = 2;
   a.iterations = 7;
@@ -72,6 +73,7 @@ sim::Trace two_records() {
   b.term_rows = {1, 2, 3, 2, 1};
   b.fov_h1 = 1.0;
   b.fov_h2 = 2.0;
+  b.user_view = sim::UserView::kInView;
   b.stl_slack = 0.5;
   b.status = control::StepStatus::kRelaxed;
   b.num_active = 3;
@@ -87,7 +89,7 @@ sim::Trace two_records() {
 
 const char* const kHeader =
     "time,robot.x,robot.y,robot.theta,robot.speed,robot.vx,robot.vy,robot.omega,u0,u1,u2,"
-    "user.x,user.y,user.vx,user.vy,user.heading,user.distance,user.detected,"
+    "user.x,user.y,user.vx,user.vy,user.heading,user.distance,user.detected,user.in_view,"
     "barrier.obstacles,barrier.people,barrier.anticipation,barrier.fov,barrier.stl,"
     "barrier.safety_tasks,"
     "rows.obstacles,rows.people,rows.anticipation,rows.fov,rows.stl,rows.safety_tasks,fov.h1,fov."
@@ -114,13 +116,14 @@ std::string error_of(const sim::Trace& trace, std::span<const std::string> tasks
 }
 
 TEST(IoTraceCsvWriter, WritesEveryFieldOfTwoRecordsExactly) {
-  const std::string expected = std::string(kHeader) +
-                               "0,1,2,0.5,0.25,0.125,0.25,-0.375,0.25,-0.5,1,3,4,0.5,0,0,2.5,0,1.5,"
-                               "inf,inf,inf,inf,0,1,0,0,0,0,0,"
-                               "0.75,-0.125,0,0,0,2,7,1,0,12.5,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"
-                               "0.02,1.005,2,0.49,0,0,0,0,0,0,0,2.9,4.1,-0.25,0.125,3,2.25,1,1.25,"
-                               "0.5,0.75,0.0625,-0.5,0,1,2,3,2,1,0,"
-                               "1,2,0.5,0,1,3,12,2,1,-inf,0,1,-1,-0.75,1,1,0.25,0.375,0\n";
+  const std::string expected =
+      std::string(kHeader) +
+      "0,1,2,0.5,0.25,0.125,0.25,-0.375,0.25,-0.5,1,3,4,0.5,0,0,2.5,0,0,1.5,"
+      "inf,inf,inf,inf,0,1,0,0,0,0,0,"
+      "0.75,-0.125,0,0,0,2,7,1,0,12.5,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"
+      "0.02,1.005,2,0.49,0,0,0,0,0,0,0,2.9,4.1,-0.25,0.125,3,2.25,1,1,1.25,"
+      "0.5,0.75,0.0625,-0.5,0,1,2,3,2,1,0,"
+      "1,2,0.5,0,1,3,12,2,1,-inf,0,1,-1,-0.75,1,1,0.25,0.375,0\n";
   EXPECT_EQ(csv(two_records()), expected);
 }
 
@@ -130,8 +133,8 @@ TEST(IoTraceCsvWriter, TheStepTimeColumnIsOptional) {
   EXPECT_NE(text.find(",people.dropped,spec_clock,"), std::string::npos);
   EXPECT_NE(text.find("\n0,1,2,0.5,"), std::string::npos);
   EXPECT_NE(text.find(",7,1,0,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"), std::string::npos) << text;
-  EXPECT_EQ(trace_columns(3, kTasks).size(), 48u);
-  EXPECT_EQ(trace_columns(3, kTasks, {.step_time = false}).size(), 47u);
+  EXPECT_EQ(trace_columns(3, kTasks).size(), 49u);
+  EXPECT_EQ(trace_columns(3, kTasks, {.step_time = false}).size(), 48u);
 }
 
 TEST(IoTraceCsvWriter, StatusIsWrittenAsItsCode) {

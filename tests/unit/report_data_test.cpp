@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "cbfstl/report/report.hpp"
@@ -37,12 +38,17 @@ double min_of(const nlohmann::json& column) {
   return m;
 }
 
-TEST_F(ReportData, EmbedsTheJsonFilesAsTheyAre) {
+nlohmann::json parse_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+TEST_F(ReportData, EmbedsTheJsonFilesValues) {
   const auto d = data();
   EXPECT_EQ(d["format"], "cbfstl-report-data/1");
-  EXPECT_EQ(d["scene"], files_.scene);
-  EXPECT_EQ(d["summary"], files_.summary);
-  EXPECT_EQ(d["events"], files_.events);
+  EXPECT_EQ(d["scene"], parse_file(dir_ / "scene.json"));
+  EXPECT_EQ(d["summary"], parse_file(dir_ / "summary.json"));
+  EXPECT_EQ(d["events"], parse_file(dir_ / "events.json"));
 }
 
 TEST_F(ReportData, ShortRunsKeepEverySample) {
@@ -74,7 +80,7 @@ TEST_F(ReportData, ShortRunsKeepEverySample) {
   EXPECT_EQ(frames["robot"]["x"][10], 0.1);
   EXPECT_EQ(frames["user"]["detected"][4], 0);
   EXPECT_EQ(frames["user"]["detected"][5], 1);
-  // In view: the sector rows h1 >= 0 except at steps 20..29, and 1.2 m within the band.
+  // In view: trace.csv's user.in_view, the view the run recorded (all but steps 20..29).
   EXPECT_EQ(frames["user"]["in_view"][19], 1);
   EXPECT_EQ(frames["user"]["in_view"][20], 0);
   EXPECT_EQ(frames["user"]["in_view"][30], 1);

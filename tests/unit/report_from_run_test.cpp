@@ -1,10 +1,9 @@
-// The report `cbfstl run` builds from the run in memory (io::RunOutcome::data) is byte for byte
-// the one `cbfstl report DIR` rebuilds from the files the same run wrote: the CSV numbers are
-// shortest round-trip text and the JSON is kept as parsed from the text written.
+// The run in memory (io::RunOutcome::data) is, field by field, what read_run_data() reads back
+// from the files the same run wrote, so the report `cbfstl run` builds from memory is byte for
+// byte the one `cbfstl report DIR` rebuilds from the files.
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -15,25 +14,10 @@
 #include "cbfstl/report/report.hpp"
 #include "cbfstl/video/run_files.hpp"
 #include "support/report_sample_run.hpp"
+#include "support/run_data_equality.hpp"
 
 namespace cbfstl::report {
 namespace {
-
-void expect_same_trace(const stl::Trace& memory, const stl::Trace& file) {
-  ASSERT_EQ(memory.names(), file.names());
-  ASSERT_EQ(memory.size(), file.size());
-  for (std::size_t k = 0; k < memory.size(); ++k) {
-    ASSERT_EQ(memory.times()[k], file.times()[k]) << k;
-  }
-  for (std::size_t c = 0; c < memory.names().size(); ++c) {
-    for (std::size_t k = 0; k < memory.size(); ++k) {
-      // The same value and sign (0 and -0 compare equal but are written differently).
-      ASSERT_EQ(memory.column(c)[k], file.column(c)[k]) << memory.names()[c] << " row " << k;
-      ASSERT_EQ(std::signbit(memory.column(c)[k]), std::signbit(file.column(c)[k]))
-          << memory.names()[c] << " row " << k;
-    }
-  }
-}
 
 class ReportFromRun : public ::testing::Test {
  protected:
@@ -56,12 +40,10 @@ TEST_F(ReportFromRun, TheRunInMemoryIsWhatItsFilesReadBack) {
   const io::RunData files = io::read_run_data(dir_);
   const io::RunData& memory = outcome_.data;
   EXPECT_NO_THROW(io::check_run_data(memory, dir_));
-  EXPECT_EQ(memory.scene, files.scene);
-  EXPECT_EQ(memory.summary, files.summary);
-  EXPECT_EQ(memory.events, files.events);
   EXPECT_FALSE(memory.people.names().empty());
-  expect_same_trace(memory.trace, files.trace);
-  expect_same_trace(memory.people, files.people);
+  EXPECT_FALSE(memory.events.empty());
+  EXPECT_FALSE(memory.scene.tasks.empty());
+  cbfstl::testing::expect_same_run_data(memory, files);
 }
 
 TEST_F(ReportFromRun, TheReportFromMemoryIsTheReportFromTheFiles) {

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 
 #include "cbfstl/error.hpp"
@@ -42,10 +43,11 @@ class IoRunData : public ::testing::Test {
 
 TEST_F(IoRunData, ReadsAllFiveFiles) {
   const RunData files = read_run_data(dir_);
-  EXPECT_EQ(files.scene["scenario"], "sample");
+  EXPECT_EQ(files.scene.scenario, "sample");
   EXPECT_EQ(files.summary["steps"], 50);
-  EXPECT_TRUE(files.events.is_array());
-  EXPECT_FALSE(files.events.empty());  // the user is detected at step 5
+  ASSERT_FALSE(files.events.empty());  // the user is detected at step 5
+  EXPECT_EQ(files.events.front().kind, EventKind::kUserDetected);
+  EXPECT_EQ(files.events.front().step, 5);
   EXPECT_EQ(files.trace.size(), 50u);
   EXPECT_EQ(files.people.size(), 50u);
   EXPECT_TRUE(files.people.find("p1.present").has_value());
@@ -56,7 +58,7 @@ TEST_F(IoRunData, TheSceneAndTracesAloneAreEnoughForAViewer) {
   std::filesystem::remove(dir_ / "events.json");
   const RunData files = read_run_data(dir_, RunDataParts::kSceneAndTraces);
   EXPECT_TRUE(files.summary.is_null());
-  EXPECT_TRUE(files.events.is_null());
+  EXPECT_TRUE(files.events.empty());
   EXPECT_EQ(files.trace.size(), 50u);
   EXPECT_EQ(files.people.size(), 50u);
   EXPECT_THAT(error_of(dir_), HasSubstr("summary.json: cannot open"));
@@ -65,7 +67,7 @@ TEST_F(IoRunData, TheSceneAndTracesAloneAreEnoughForAViewer) {
 TEST_F(IoRunData, TheChecksApplyToDataInMemory) {
   RunData files = read_run_data(dir_);
   EXPECT_NO_THROW(check_run_data(files, dir_));
-  files.events = nlohmann::json::object();
+  files.summary = nlohmann::json::array();
   EXPECT_THROW(check_run_data(files, dir_), Error);
   EXPECT_NO_THROW(check_run_data(files, dir_, RunDataParts::kSceneAndTraces));
   files.people = stl::Trace();
@@ -92,13 +94,63 @@ TEST_F(IoRunData, MalformedJsonIsNamedWithItsLine) {
   EXPECT_THAT(error_of(dir_), HasSubstr((dir_ / "summary.json").string() + ":3: not valid JSON"));
 }
 
-TEST_F(IoRunData, TheSceneFormatIsChecked) {
+TEST_F(IoRunData, TheSceneAndTheEventsAreReadFieldByField) {
   overwrite(dir_ / "scene.json", R"({"format": "something-else"})");
-  EXPECT_THAT(error_of(dir_), HasSubstr("scene.json: format: expected \"cbfstl-scene/1\""));
-  overwrite(dir_ / "events.json", "{}");
+  EXPECT_THAT(error_of(dir_), HasSubstr("scene.json: format = \"something-else\": expected "
+                                        "\"cbfstl-scene/1\""));
   SetUp();
   overwrite(dir_ / "events.json", "{}");
-  EXPECT_THAT(error_of(dir_), HasSubstr("events.json: expected a JSON array"));
+  EXPECT_THAT(error_of(dir_), HasSubstr("events.json: document = {}: expected an array"));
+  overwrite(dir_ / "events.json",
+            R"([{"time": 0.1, "step": 5, "kind": "teleported", "details": {}}])");
+  EXPECT_THAT(error_of(dir_), HasSubstr("events.json: [0].kind = \"teleported\": expected an "
+                                        "event kind"));
+  overwrite(dir_ / "events.json",
+            R"([{"time": 0.1, "step": -1, "kind": "user_detected", "details": {}}])");
+  EXPECT_THAT(error_of(dir_), HasSubstr("events.json: [0].step = -1: must be >= 0"));
+  overwrite(dir_ / "events.json",
+            R"([{"time": 0.1, "step": 5, "kind": "user_detected", "details": {"d": true}}])");
+  EXPECT_THAT(error_of(dir_), HasSubstr("events.json: [0].details.d = true: expected a number"));
+}
+
+// A run directory written before trace.csv had user.in_view: the column is computed once from
+// the FOV rows and the distance with the scene's band, as the run computes it.
+TEST_F(IoRunData, AnOldTraceGetsTheInViewColumnFromTheFovRows) {
+  const RunData current = read_run_data(dir_);
+  const auto in_view = current.trace.find("user.in_view");
+  ASSERT_TRUE(in_view.has_value());
+  std::string text = "time";
+  for (const auto& name : current.trace.names()) {
+    if (name != "user.in_view") text += "," + name;
+  }
+  text += "\n";
+  char number[64];
+  for (std::size_t r = 0; r < current.trace.size(); ++r) {
+    std::snprintf(number, sizeof number, "%.17g", current.trace.times()[r]);
+    text += number;
+    for (std::size_t c = 0; c < current.trace.names().size(); ++c) {
+      if (c == *in_view) continue;
+      std::snprintf(number, sizeof number, "%.17g", current.trace.column(c)[r]);
+      text += std::string(",") + number;
+    }
+    text += "\n";
+  }
+  overwrite(dir_ / "trace.csv", text);
+  const RunData old = read_run_data(dir_);
+  const auto computed = old.trace.find("user.in_view");
+  ASSERT_TRUE(computed.has_value());
+  int out_of_view = 0;
+  for (std::size_t r = 0; r < current.trace.size(); ++r) {
+    EXPECT_EQ(old.trace.column(*computed)[r], current.trace.column(*in_view)[r]) << "row " << r;
+    out_of_view += current.trace.column(*in_view)[r] == 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(out_of_view, 10);  // steps 20..29 of the sample run
+
+  overwrite(dir_ / "trace.csv",
+            "time,robot.x,robot.y,robot.theta,user.x,user.y,user.distance,"
+            "robot.speed,status\n0,0,0,0,0,0,1,0,0\n");
+  EXPECT_THAT(error_of(dir_), HasSubstr("trace.csv: no column 'user.in_view' (nor fov.h1 and "
+                                        "fov.h2 to compute it from)"));
 }
 
 TEST_F(IoRunData, MalformedCsvIsNamedWithItsLine) {

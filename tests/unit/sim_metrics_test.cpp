@@ -21,6 +21,7 @@ TraceRecord at(double t, double x, double y) {
   r.fov_h1 = 0.5;
   r.fov_h2 = 0.5;
   r.user_distance = 1.5;
+  r.user_view = UserView::kInView;
   return r;
 }
 
@@ -60,11 +61,10 @@ TEST(Metrics, SpeedsStatusesAndView) {
   trace[6].status = control::StepStatus::kRelaxed;
   trace[7].status = control::StepStatus::kInfeasible;
   trace[8].status = control::StepStatus::kInvalidInput;
-  trace[1].fov_h2 = -0.01;     // outside the sector
-  trace[6].user_distance = 4;  // in the sector but far
+  trace[1].user_view = UserView::kOutsideSector;
+  trace[6].user_view = UserView::kTooFar;
   MetricsSettings s;
   s.view_from = 0.05;  // steps 1 .. 9
-  s.view_max_distance = 3.0;
   const Metrics m = compute_metrics(trace, World{}, nullptr, s);
   EXPECT_DOUBLE_EQ(m.max_planar_speed, 1.0);
   EXPECT_EQ(m.relaxed_steps, 2);

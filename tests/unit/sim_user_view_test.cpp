@@ -1,10 +1,11 @@
 // The user's view and why not: each reason of sim::user_view by hand, the guided-user
-// statistics over the guiding phase, and compute_metrics' in-view ratio from the same
-// classification.
+// statistics over the guiding phase from the records' classification (TraceRecord::user_view,
+// which the runner fills with sim::user_view), and compute_metrics' in-view ratio from it.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "cbfstl/sim/guided_user.hpp"
 #include "cbfstl/sim/metrics.hpp"
@@ -59,19 +60,24 @@ Trace guided() {
   trace[7].user_distance = 2.0;
   trace[7].fov_h1 = -0.2;
   trace[10].user_distance = 4.0;
-  for (TraceRecord& r : trace) r.user_position = {-r.user_distance, 0.0};  // robot at 0
+  for (TraceRecord& r : trace) {
+    r.user_position = {-r.user_distance, 0.0};                            // robot at 0
+    r.user_view = user_view(r.fov_h1, r.fov_h2, r.user_distance, kBand);  // as the runner does
+  }
   return trace;
 }
 
-MetricsSettings banded() {
-  MetricsSettings s;
-  s.view_min_distance = kBand.min_distance;
-  s.view_max_distance = kBand.max_distance;
-  return s;
+TEST(UserView, TheBandOfAFovConstraint) {
+  const ViewBand band = view_band(true, 0.6, 3.0);
+  EXPECT_EQ(band.min_distance, 0.6);
+  EXPECT_EQ(band.max_distance, 3.0);
+  const ViewBand none = view_band(false, 0.6, 3.0);
+  EXPECT_EQ(none.min_distance, 0.0);
+  EXPECT_EQ(none.max_distance, std::numeric_limits<double>::infinity());
 }
 
 TEST(GuidedUser, OutOfViewTimeByReasonAndDistanceStatistics) {
-  const GuidedUserMetrics m = compute_guided_user(guided(), banded());
+  const GuidedUserMetrics m = compute_guided_user(guided(), MetricsSettings{});
   EXPECT_EQ(m.phase_steps, 11);
   EXPECT_EQ(m.in_view_steps, 6);
   EXPECT_DOUBLE_EQ(m.in_view_ratio(), 6.0 / 11.0);
@@ -87,7 +93,7 @@ TEST(GuidedUser, OutOfViewTimeByReasonAndDistanceStatistics) {
 }
 
 TEST(GuidedUser, OnlyThePhaseCounts) {
-  MetricsSettings s = banded();
+  MetricsSettings s;
   s.view_from = 4.0;
   s.view_to = 8.0;  // records 4 .. 8: too far at 5, outside at 7
   const GuidedUserMetrics m = compute_guided_user(guided(), s);
@@ -105,16 +111,17 @@ TEST(GuidedUser, OnlyThePhaseCounts) {
   EXPECT_TRUE(std::isnan(none.distance_mean));
 }
 
-TEST(GuidedUser, TheMetricsRatioIsTheSameClassification) {
-  const Trace trace = guided();
-  const Metrics m = compute_metrics(trace, World{}, nullptr, banded());
-  int in_view = 0;
-  for (const TraceRecord& r : trace) {
-    if (user_in_view(r.fov_h1, r.fov_h2, r.user_distance, kBand)) ++in_view;
-  }
-  EXPECT_EQ(in_view, 6);
-  EXPECT_DOUBLE_EQ(m.in_view_ratio, in_view / 11.0);
+TEST(GuidedUser, TheMetricsRatioCountsTheRecordedClassification) {
+  Trace trace = guided();
+  const Metrics m = compute_metrics(trace, World{}, nullptr, MetricsSettings{});
+  EXPECT_DOUBLE_EQ(m.in_view_ratio, 6.0 / 11.0);
   EXPECT_DOUBLE_EQ(m.user.too_close_time, 2.0);
+  // The metrics read the record's classification, not the rows: a record marked in view
+  // counts although its rows say too close.
+  trace[2].user_view = UserView::kInView;
+  const Metrics changed = compute_metrics(trace, World{}, nullptr, MetricsSettings{});
+  EXPECT_DOUBLE_EQ(changed.in_view_ratio, 7.0 / 11.0);
+  EXPECT_DOUBLE_EQ(changed.user.too_close_time, 1.0);
 }
 
 }  // namespace

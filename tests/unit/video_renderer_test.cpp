@@ -29,7 +29,7 @@ class VideoRenderer : public ::testing::Test {
   void SetUp() override { test::write_video_fixture(dir_.path()); }
 
   // The colour at world point p in the last frame.
-  [[nodiscard]] static Rgb at(const FrameRenderer& renderer, Point p) {
+  [[nodiscard]] static Rgb at(const FrameRenderer& renderer, io::ScenePoint p) {
     const auto [x, y] = renderer.to_pixel(p);
     const int col = static_cast<int>(std::floor(x)), row = static_cast<int>(std::floor(y));
     EXPECT_TRUE(col >= 0 && col < renderer.width() && row >= 0 && row < renderer.height());
@@ -71,7 +71,7 @@ TEST_F(VideoRenderer, TheFovWedgeIsGreenWhileTheUserIsInsideAndRedAfter) {
   // user, the trails and the obstacles.
   const auto in_wedge = [](double t) {
     const double a = std::numbers::pi - 20.0 * std::numbers::pi / 180.0;
-    return Point{F::robot_x(t) + 2.0 * std::cos(a), F::kRobotY + 2.0 * std::sin(a)};
+    return io::ScenePoint{F::robot_x(t) + 2.0 * std::cos(a), F::kRobotY + 2.0 * std::sin(a)};
   };
   renderer.render(1.0);  // user in view (fov.h1, fov.h2 >= 0)
   const Rgb inside = at(renderer, in_wedge(1.0));
@@ -90,7 +90,8 @@ TEST_F(VideoRenderer, APedestrianIsDrawnOnlyWhilePresent) {
   const RunFiles run = load_run_files(dir_.path());
   FrameRenderer renderer(run);
   // Before it appears, people.csv holds its first known position, (8, 5).
-  const Point first = {F::pedestrian_x(F::kPedestrianAppearsAt) + 0.1, F::kPedestrianY + 0.1};
+  const io::ScenePoint first = {F::pedestrian_x(F::kPedestrianAppearsAt) + 0.1,
+                                F::kPedestrianY + 0.1};
   renderer.render(0.5);
   EXPECT_GT(at(renderer, first).b, 200) << "an absent pedestrian is drawn";
   renderer.render(F::kPedestrianAppearsAt);

@@ -1,5 +1,6 @@
-// Reading a run directory for the video: scene.json into the Scene struct, the columns bound,
-// and errors that name the file, the field and the value.
+// Reading a run directory for the video: scene.json into the typed scene (io::Scene, the one
+// the run writes from), the columns bound, and errors that name the file, the field and the
+// value.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,15 +10,19 @@
 #include <numbers>
 
 #include "cbfstl/error.hpp"
+#include "cbfstl/io/outputs/scene_json.hpp"
 #include "cbfstl/io/outputs/trace_csv_reader.hpp"
 #include "cbfstl/video/run_files.hpp"
-#include "cbfstl/video/scene.hpp"
 #include "support/video_fixtures.hpp"
+#include "video/layout.hpp"
 
 namespace cbfstl::video {
 namespace {
 
+using io::parse_scene_json;
+using io::Scene;
 using ::testing::HasSubstr;
+using Point = io::ScenePoint;
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
@@ -80,7 +85,11 @@ TEST(VideoScene, ReadsEveryField) {
   ASSERT_TRUE(s.tasks[0].window.has_value());
   EXPECT_EQ((*s.tasks[0].window)[1], 3.0);
   EXPECT_EQ(s.spec_start, 0.0);
-  EXPECT_EQ(s.dt, 0.1);
+  EXPECT_EQ(s.sim.dt, 0.1);
+  EXPECT_EQ(s.sim.duration, 4.0);
+  EXPECT_EQ(s.sim.seed, 1u);
+  EXPECT_EQ(s.robot.wheel_limit, 30.0);
+  EXPECT_EQ(s.robot.num_inputs, 3);
 }
 
 TEST(VideoScene, NullMeansNoneOrInfinite) {
@@ -102,8 +111,11 @@ TEST(VideoScene, DegenerateBoundsStillShowAnArea) {
       replaced(test::video_scene_json(), R"("bounds": {"min": [0, 0], "max": [12, 7]})",
                R"("bounds": {"min": [0, 0], "max": [0, 0]})");
   const Scene s = parse_scene_json(text, "scene.json");
-  EXPECT_GT(s.bounds_max[0] - s.bounds_min[0], 1.0);
-  EXPECT_GT(s.bounds_max[1] - s.bounds_min[1], 1.0);
+  EXPECT_EQ(s.bounds_max, (Point{0, 0}));  // the scene keeps what the file says
+  const internal::Layout layout = internal::compute_layout(s, 1280, 720);
+  EXPECT_DOUBLE_EQ(layout.floor_max[0] - layout.floor_min[0], internal::kMinFloorExtent);
+  EXPECT_DOUBLE_EQ(layout.floor_max[1] - layout.floor_min[1], internal::kMinFloorExtent);
+  EXPECT_DOUBLE_EQ(layout.floor_min[0], -0.5 * internal::kMinFloorExtent);  // centred
 }
 
 TEST(VideoScene, ErrorsNameTheFileTheFieldAndTheValue) {
@@ -128,19 +140,6 @@ TEST(VideoScene, ErrorsNameTheFileTheFieldAndTheValue) {
               HasSubstr("run/scene.json: not valid JSON"));
   EXPECT_THAT(error_of("[1, 2]"),
               HasSubstr("run/scene.json: document = [1,2]: expected an object"));
-}
-
-TEST(VideoScene, MissingFileIsNamed) {
-  EXPECT_THAT(
-      [] {
-        try {
-          (void)read_scene_json("/nonexistent/run/scene.json");
-        } catch (const Error& e) {
-          return std::string(e.what());
-        }
-        return std::string();
-      }(),
-      HasSubstr("/nonexistent/run/scene.json: cannot open"));
 }
 
 TEST(VideoRunFiles, LoadsADirectoryAndBindsTheColumns) {

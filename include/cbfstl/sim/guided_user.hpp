@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// The guided user during the guiding phase [MetricsSettings::view_from, view_to]: how often
-/// and how long it was in view (sim::user_view), why not when it was not, and how far it kept
+/// and how long it was in view (TraceRecord::user_view, as the runner recorded it), why not
+/// when it was not, and how far it kept
 /// from the robot. Contacts with the user are in ContactMetrics (user).
 
 #include <limits>

@@ -1,14 +1,12 @@
 #pragma once
 /// \file
-/// What the run's analysis needs besides the trace: body radii, the guiding phase and the view's
-/// distance band, the mission's reach tasks, and the thresholds of the social-navigation
+/// What the run's analysis needs besides the trace: body radii, the guiding phase, the mission's
+/// reach tasks, and the thresholds of the social-navigation
 /// metrics. Every analysis (metrics, contacts, path, proxemics, user view, events) reads this
 /// one struct, so one physical parameter has one setting.
 
 #include <limits>
 #include <vector>
-
-#include "cbfstl/sim/user_view.hpp"
 
 namespace cbfstl::sim {
 
@@ -20,10 +18,6 @@ struct MetricsSettings {
   /// Interval [view_from, view_to] of the in-view ratio, on the trace's time axis [s].
   double view_from = 0.0;
   double view_to = std::numeric_limits<double>::infinity();
-  /// The user counts as in view when inside the FOV sector (fov_h1, fov_h2 >= 0) and at a
-  /// distance within [view_min_distance, view_max_distance] [m] (sim::user_view).
-  double view_min_distance = 0.0;
-  double view_max_distance = std::numeric_limits<double>::infinity();
   /// Name indices (TaskEntry::name_index) of the mission's reach tasks (eventually, and the
   /// reach half of an until): the time to goal ends when the last of them is done, freezing
   /// counts while one of them is active and not done, the path's legs end where they are done.
@@ -37,10 +31,6 @@ struct MetricsSettings {
   double intimate_distance = 0.45;
   double personal_distance = 1.2;
 
-  /// The view's distance band.
-  [[nodiscard]] ViewBand view_band() const noexcept {
-    return {view_min_distance, view_max_distance};
-  }
   /// Throws cbfstl::Error naming the field and the value.
   void validate() const;
 };

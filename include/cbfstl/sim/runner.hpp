@@ -101,6 +101,7 @@ class Runner {
   Follower follower_;
   Detector detector_;
   cbf::FieldOfViewTerm fov_;
+  ViewBand view_band_;  // of the controller's FOV settings (TraceRecord::user_view)
   std::mt19937 rng_;
   model::State robot_ = model::State::Zero();
   std::vector<cbf::Person> people_;  // pedestrians + the undetected user, sized at construction

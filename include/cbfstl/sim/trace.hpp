@@ -11,6 +11,7 @@
 
 #include "cbfstl/control/step_result.hpp"
 #include "cbfstl/model/robot_model.hpp"
+#include "cbfstl/sim/user_view.hpp"
 
 namespace cbfstl::sim {
 
@@ -56,6 +57,10 @@ struct TraceRecord {
   double fov_h1 = kNaN;
   double fov_h2 = kNaN;
   double user_distance = kNaN;  ///< ||q||, robot centre to user [m]
+  /// The user's view at this state: user_view(fov_h1, fov_h2, user_distance) with the FOV
+  /// constraint's distance band, computed once here by the runner; the metrics, trace.csv's
+  /// user.in_view, the report and the video read it.
+  UserView user_view = UserView::kOutsideSector;
 
   double stl_slack = 0.0;
   double fov_slack = 0.0;

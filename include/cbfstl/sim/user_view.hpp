@@ -29,6 +29,14 @@ struct ViewBand {
   double max_distance = std::numeric_limits<double>::infinity();
 };
 
+/// The band of a FOV constraint: [min_distance, max_distance] when it has a distance band
+/// (cbf::FieldOfViewSettings::distance_band), none otherwise. The run and a reader of an old run
+/// directory both take the band from here.
+[[nodiscard]] inline ViewBand view_band(bool distance_band, double min_distance,
+                                        double max_distance) noexcept {
+  return distance_band ? ViewBand{min_distance, max_distance} : ViewBand{};
+}
+
 /// Classifies one instant from the sector rows h1, h2 [m] and the robot-centre-to-user
 /// distance [m]. A NaN distance is treated as within the band.
 [[nodiscard]] UserView user_view(double h1, double h2, double distance,

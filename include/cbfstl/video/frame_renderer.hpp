@@ -13,8 +13,8 @@
 #include <span>
 #include <string_view>
 
+#include "cbfstl/io/outputs/scene.hpp"
 #include "cbfstl/video/run_files.hpp"
-#include "cbfstl/video/scene.hpp"
 
 namespace cbfstl::video {
 
@@ -55,7 +55,7 @@ class FrameRenderer {
   [[nodiscard]] int height() const noexcept;
 
   /// Where a world point [m] lands in the frame [px] (x right, y down).
-  [[nodiscard]] std::array<double, 2> to_pixel(const Point& world) const noexcept;
+  [[nodiscard]] std::array<double, 2> to_pixel(const io::ScenePoint& world) const noexcept;
 
   /// Saves the last rendered frame as PNG (for looking at a frame, and for test artifacts).
   /// Throws cbfstl::Error naming the path on failure.

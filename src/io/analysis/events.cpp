@@ -71,6 +71,13 @@ std::string_view to_string(EventKind kind) noexcept {
   return "unknown";
 }
 
+std::optional<EventKind> event_kind_named(std::string_view name) noexcept {
+  for (int k = 0; k < kNumEventKinds; ++k) {
+    if (to_string(static_cast<EventKind>(k)) == name) return static_cast<EventKind>(k);
+  }
+  return std::nullopt;
+}
+
 std::vector<Event> extract_events(std::span<const sim::TraceRecord> trace,
                                   std::span<const std::string> task_names, const sim::World& world,
                                   const sim::CrowdRecord* people,

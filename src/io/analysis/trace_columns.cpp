@@ -58,7 +58,8 @@ void fill_row(std::size_t k, const sim::TraceRecord& r, const Layout& layout,
   }
   for (int i = 0; i < layout.inputs; ++i) row.push_back(r.input(i));
   row.insert(row.end(), {r.user_position.x(), r.user_position.y(), r.user_velocity.x(),
-                         r.user_velocity.y(), r.user_heading, r.user_distance, flag(r.detected)});
+                         r.user_velocity.y(), r.user_heading, r.user_distance, flag(r.detected),
+                         flag(r.user_view == sim::UserView::kInView)});
   for (const double h : r.min_barrier) row.push_back(h);
   for (const int rows : r.term_rows) row.push_back(rows);
   row.insert(row.end(),
@@ -95,7 +96,7 @@ std::vector<std::string> trace_columns(int inputs, std::span<const std::string> 
   // Built by appending: GCC 12 reports a false -Wrestrict on `"u" + std::to_string(i)`.
   for (int i = 0; i < inputs; ++i) names.emplace_back("u").append(std::to_string(i));
   names.insert(names.end(), {"user.x", "user.y", "user.vx", "user.vy", "user.heading",
-                             "user.distance", "user.detected"});
+                             "user.distance", "user.detected", "user.in_view"});
   for (int i = 0; i < control::kNumTermKinds; ++i) {
     names.push_back("barrier." +
                     std::string(control::to_string(static_cast<control::TermKind>(i))));

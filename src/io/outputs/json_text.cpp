@@ -2,6 +2,8 @@
 
 #include <string_view>
 
+#include "cbfstl/io/outputs/plain_json.hpp"
+
 namespace cbfstl::io::internal {
 namespace {
 
@@ -40,7 +42,8 @@ bool is_utf8(std::string_view text) {
   return true;
 }
 
-// A string as the text's parse gives it back.
+}  // namespace
+
 std::string as_written(const std::string& text) {
   if (is_utf8(text)) return text;
   const std::string quoted =
@@ -48,17 +51,20 @@ std::string as_written(const std::string& text) {
   return nlohmann::json::parse(quoted).get<std::string>();
 }
 
-}  // namespace
-
 std::string json_file_text(const nlohmann::ordered_json& document) {
   return document.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
+
+}  // namespace cbfstl::io::internal
+
+namespace cbfstl::io {
 
 nlohmann::json plain_json(const nlohmann::ordered_json& document) {
   switch (document.type()) {
     case nlohmann::ordered_json::value_t::object: {
       nlohmann::json out = nlohmann::json::object();
-      for (const auto& [key, value] : document.items()) out[as_written(key)] = plain_json(value);
+      for (const auto& [key, value] : document.items())
+        out[internal::as_written(key)] = plain_json(value);
       return out;
     }
     case nlohmann::ordered_json::value_t::array: {
@@ -67,10 +73,10 @@ nlohmann::json plain_json(const nlohmann::ordered_json& document) {
       return out;
     }
     case nlohmann::ordered_json::value_t::string:
-      return as_written(document.get_ref<const std::string&>());
+      return internal::as_written(document.get_ref<const std::string&>());
     default:
       return nlohmann::json(document);  // a number, a boolean or null
   }
 }
 
-}  // namespace cbfstl::io::internal
+}  // namespace cbfstl::io

@@ -1,7 +1,6 @@
 #pragma once
-// The JSON documents of a run's files (summary.json, events.json, scene.json): their text, and
-// the same values as the plain nlohmann::json the run's data (RunData) holds, without writing
-// the text and parsing it back.
+// The JSON documents of a run's files (summary.json, events.json, scene.json) as the files'
+// text; their values as a reader gets them are cbfstl/io/outputs/plain_json.hpp.
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,9 +11,9 @@ namespace cbfstl::io::internal {
 /// name from a scenario file) becomes U+FFFD instead of an exception.
 [[nodiscard]] std::string json_file_text(const nlohmann::ordered_json& document);
 
-/// The document as nlohmann::json, equal to what parsing json_file_text(document) gives: the
-/// same values (numbers compare equal whatever their integer kind) with invalid UTF-8
-/// replaced as in the text.
-[[nodiscard]] nlohmann::json plain_json(const nlohmann::ordered_json& document);
+/// `text` as a reader of the file gets it back: itself when it is valid UTF-8, else with each
+/// invalid sequence replaced by U+FFFD as json_file_text() writes it. The typed outputs keep
+/// their strings this way, so that they equal what read_run_data() reads.
+[[nodiscard]] std::string as_written(const std::string& text);
 
 }  // namespace cbfstl::io::internal

@@ -15,12 +15,14 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
-Json number(const std::optional<double>& x) { return x ? number(*x) : Json(nullptr); }
-Json point(const Eigen::Vector2d& p) { return Json::array({number(p.x()), number(p.y())}); }
-Json points(std::span<const Eigen::Vector2d> vertices) {
-  Json out = Json::array();
-  for (const Eigen::Vector2d& v : vertices) out.push_back(point(v));
+// None for a non-finite value: scene.json writes those as null.
+std::optional<double> finite(double x) {
+  return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
+}
+ScenePoint point_of(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+std::vector<ScenePoint> points_of(std::span<const Eigen::Vector2d> vertices) {
+  std::vector<ScenePoint> out;
+  for (const Eigen::Vector2d& v : vertices) out.push_back(point_of(v));
   return out;
 }
 
@@ -34,9 +36,14 @@ class Bounds {
       max_(i) = std::max(max_(i), p(i) + radius);
     }
   }
-  [[nodiscard]] Json json() const {
-    if (!(min_.x() <= max_.x())) return Json{{"min", {0, 0}}, {"max", {0, 0}}};
-    return Json{{"min", point(min_)}, {"max", point(max_)}};
+  /// Into the scene; a point at the origin when nothing was added.
+  void store(Scene& scene) const {
+    if (!(min_.x() <= max_.x())) {
+      scene.bounds_min = scene.bounds_max = ScenePoint{0.0, 0.0};
+      return;
+    }
+    scene.bounds_min = point_of(min_);
+    scene.bounds_max = point_of(max_);
   }
 
  private:
@@ -45,40 +52,32 @@ class Bounds {
   Eigen::Vector2d max_{-kInf, -kInf};
 };
 
-Json world_json(const Scenario& scenario, std::span<const sim::TraceRecord> trace,
-                const SceneInput& input) {
+void add_world(const Scenario& scenario, std::span<const sim::TraceRecord> trace,
+               const SceneInput& input, Scene& scene) {
   const sim::World& world = scenario.world;
   const cbf::StaticObstacles& obstacles = world.obstacles();
   Bounds bounds;
-  Json walls = Json::array();
   for (const cbf::Segment& s : obstacles.segments) {
-    walls.push_back({{"a", point(s.a)}, {"b", point(s.b)}});
+    scene.walls.push_back({point_of(s.a), point_of(s.b)});
     bounds.add(s.a);
     bounds.add(s.b);
   }
-  Json discs = Json::array();
   for (const cbf::Disc& d : obstacles.discs) {
-    discs.push_back({{"center", point(d.center)}, {"radius", number(d.radius)}});
+    scene.discs.push_back({point_of(d.center), d.radius});
     bounds.add(d.center, d.radius);
   }
-  Json polygons = Json::array();
   for (const cbf::ConvexPolygon& polygon : obstacles.polygons) {
-    polygons.push_back(points(polygon.vertices));
+    scene.polygons.push_back(points_of(polygon.vertices));
     for (const Eigen::Vector2d& v : polygon.vertices) bounds.add(v);
   }
-  Json places = Json::array();
   for (const std::string& name : world.place_names()) {
     const sim::Place& place = world.place(name);
-    places.push_back({{"name", name},
-                      {"x", number(place.x)},
-                      {"y", number(place.y)},
-                      {"theta", number(place.theta)}});
+    scene.places.push_back({internal::as_written(name), place.x, place.y, place.theta});
     bounds.add(place.position());
   }
-  Json regions = Json::array();
   for (const std::string& name : world.region_names()) {
     const sim::Region& region = world.region(name);
-    regions.push_back({{"name", name}, {"vertices", points(region.vertices)}});
+    scene.regions.push_back({internal::as_written(name), points_of(region.vertices)});
     for (const Eigen::Vector2d& v : region.vertices) bounds.add(v);
   }
   const double robot_radius = input.controller.robot_radius;
@@ -95,27 +94,81 @@ Json world_json(const Scenario& scenario, std::span<const sim::TraceRecord> trac
       if (sample.present) bounds.add(sample.person.position, sample.person.radius);
     }
   }
-  return Json{{"walls", walls},   {"discs", discs},     {"polygons", polygons},
-              {"places", places}, {"regions", regions}, {"bounds", bounds.json()}};
+  bounds.store(scene);
 }
 
-Json robot_json(const Scenario& scenario, const control::ControllerSettings& controller) {
+SceneRobot robot_of(const Scenario& scenario, const control::ControllerSettings& controller) {
   const bool omni3 = scenario.robot.model == RobotModelKind::kOmni3;
-  return Json{{"model", omni3 ? "omni3" : "single_integrator"},
-              {"radius", number(controller.robot_radius)},
-              {"obstacle_margin", number(controller.obstacles.safety_margin)},
-              {"person_margin", number(controller.people.safety_margin)},
-              {"max_speed", number(controller.max_speed)},
-              {"wheel_limit", omni3 ? number(scenario.robot.omni3.max_wheel_speed) : Json(nullptr)},
-              {"num_inputs", scenario.robot.make_model()->num_inputs()}};
+  return {.model = omni3 ? "omni3" : "single_integrator",
+          .radius = controller.robot_radius,
+          .obstacle_margin = controller.obstacles.safety_margin,
+          .person_margin = controller.people.safety_margin,
+          .max_speed = finite(controller.max_speed),
+          .wheel_limit = omni3 ? finite(scenario.robot.omni3.max_wheel_speed) : std::nullopt,
+          .num_inputs = scenario.robot.make_model()->num_inputs()};
 }
 
-Json fov_json(const control::ControllerSettings& controller) {
+SceneFov fov_of(const control::ControllerSettings& controller) {
   const cbf::FieldOfViewSettings& fov = controller.fov;
-  return Json{
-      {"enabled", controller.enable_fov},         {"width", number(fov.width)},
-      {"bearing", number(fov.bearing)},           {"distance_band", fov.distance_band},
-      {"min_distance", number(fov.min_distance)}, {"max_distance", number(fov.max_distance)}};
+  return {.enabled = controller.enable_fov,
+          .width = fov.width,
+          .bearing = fov.bearing,
+          .distance_band = fov.distance_band,
+          .min_distance = fov.min_distance,
+          .max_distance = fov.max_distance};
+}
+
+Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+Json number(const std::optional<double>& x) { return x ? number(*x) : Json(nullptr); }
+Json point(const ScenePoint& p) { return Json::array({number(p[0]), number(p[1])}); }
+Json points(std::span<const ScenePoint> vertices) {
+  Json out = Json::array();
+  for (const ScenePoint& v : vertices) out.push_back(point(v));
+  return out;
+}
+
+Json world_json(const Scene& scene) {
+  Json walls = Json::array();
+  for (const SceneSegment& s : scene.walls) walls.push_back({{"a", point(s.a)}, {"b", point(s.b)}});
+  Json discs = Json::array();
+  for (const SceneDisc& d : scene.discs) {
+    discs.push_back({{"center", point(d.center)}, {"radius", number(d.radius)}});
+  }
+  Json polygons = Json::array();
+  for (const std::vector<ScenePoint>& polygon : scene.polygons) polygons.push_back(points(polygon));
+  Json places = Json::array();
+  for (const ScenePlace& place : scene.places) {
+    places.push_back({{"name", place.name},
+                      {"x", number(place.x)},
+                      {"y", number(place.y)},
+                      {"theta", number(place.theta)}});
+  }
+  Json regions = Json::array();
+  for (const SceneRegion& region : scene.regions) {
+    regions.push_back({{"name", region.name}, {"vertices", points(region.vertices)}});
+  }
+  const Json bounds{{"min", point(scene.bounds_min)}, {"max", point(scene.bounds_max)}};
+  return Json{{"walls", walls},   {"discs", discs},     {"polygons", polygons},
+              {"places", places}, {"regions", regions}, {"bounds", bounds}};
+}
+
+Json robot_json(const SceneRobot& robot) {
+  return Json{{"model", robot.model},
+              {"radius", number(robot.radius)},
+              {"obstacle_margin", number(robot.obstacle_margin)},
+              {"person_margin", number(robot.person_margin)},
+              {"max_speed", number(robot.max_speed)},
+              {"wheel_limit", number(robot.wheel_limit)},
+              {"num_inputs", robot.num_inputs}};
+}
+
+Json fov_json(const SceneFov& fov) {
+  return Json{{"enabled", fov.enabled},
+              {"width", number(fov.width)},
+              {"bearing", number(fov.bearing)},
+              {"distance_band", fov.distance_band},
+              {"min_distance", number(fov.min_distance)},
+              {"max_distance", number(fov.max_distance)}};
 }
 
 Json tasks_json(std::span<const SceneTask> tasks) {
@@ -141,42 +194,59 @@ std::vector<SceneTask> scene_tasks(const stl::SpecificationBarrier& barrier,
   return tasks;
 }
 
-std::string scene_json(const SceneInput& input, std::span<const sim::TraceRecord> trace) {
-  return internal::json_file_text(scene_document(input, trace));
-}
-
-nlohmann::ordered_json scene_document(const SceneInput& input,
-                                      std::span<const sim::TraceRecord> trace) {
+Scene make_scene(const SceneInput& input, std::span<const sim::TraceRecord> trace) {
   if (input.scenario == nullptr) throw Error("scene.json: no scenario given");
   const Scenario& scenario = *input.scenario;
-  Json pedestrians = Json::array();
+  Scene scene;
+  // Strings as the file holds them (internal::as_written), so that the scene read back equals.
+  scene.scenario = internal::as_written(scenario.name);
+  add_world(scenario, trace, input, scene);
+  scene.robot = robot_of(scenario, input.controller);
+  scene.user = {scenario.user.follower.radius, finite(scenario.user.detection.range)};
+  scene.fov = fov_of(input.controller);
   const std::vector<std::string> names = pedestrian_names(scenario.crowd);
   for (std::size_t i = 0; i < names.size(); ++i) {
-    pedestrians.push_back({{"name", names[i]}, {"radius", number(scenario.crowd.radius(i))}});
+    scene.pedestrians.push_back({internal::as_written(names[i]), scenario.crowd.radius(i)});
   }
-  Json scene = Json{
-      {"format", "cbfstl-scene/1"},
-      {"scenario", scenario.name},
-      {"world", world_json(scenario, trace, input)},
-      {"robot", robot_json(scenario, input.controller)},
-      {"user",
-       {{"radius", number(scenario.user.follower.radius)},
-        {"detection_range", number(scenario.user.detection.range)}}},
-      {"fov", fov_json(input.controller)},
-      {"pedestrians", pedestrians},
-      {"tasks", tasks_json(input.tasks)},
-      {"spec_start", number(input.spec_start)},
-      {"sim",
-       {{"dt", number(input.runner.period)},
-        {"duration", number(input.runner.duration)},
-        {"seed", input.runner.seed}}},
-  };
+  for (const SceneTask& task : input.tasks) {
+    scene.tasks.push_back(
+        {internal::as_written(task.name), internal::as_written(task.text), task.window});
+  }
+  scene.spec_start = input.spec_start;
+  scene.sim = {input.runner.period, input.runner.duration, input.runner.seed};
   return scene;
 }
 
-void write_scene_json(const std::filesystem::path& path, const SceneInput& input,
-                      std::span<const sim::TraceRecord> trace) {
-  write_file_atomically(path, scene_json(input, trace));
+std::string scene_json(const Scene& scene) {
+  return internal::json_file_text(scene_document(scene));
+}
+
+nlohmann::ordered_json scene_document(const Scene& scene) {
+  Json pedestrians = Json::array();
+  for (const ScenePedestrian& pedestrian : scene.pedestrians) {
+    pedestrians.push_back({{"name", pedestrian.name}, {"radius", number(pedestrian.radius)}});
+  }
+  return Json{
+      {"format", "cbfstl-scene/1"},
+      {"scenario", scene.scenario},
+      {"world", world_json(scene)},
+      {"robot", robot_json(scene.robot)},
+      {"user",
+       {{"radius", number(scene.user.radius)},
+        {"detection_range", number(scene.user.detection_range)}}},
+      {"fov", fov_json(scene.fov)},
+      {"pedestrians", pedestrians},
+      {"tasks", tasks_json(scene.tasks)},
+      {"spec_start", number(scene.spec_start)},
+      {"sim",
+       {{"dt", number(scene.sim.dt)},
+        {"duration", number(scene.sim.duration)},
+        {"seed", scene.sim.seed}}},
+  };
+}
+
+void write_scene_json(const std::filesystem::path& path, const Scene& scene) {
+  write_file_atomically(path, scene_json(scene));
 }
 
 }  // namespace cbfstl::io

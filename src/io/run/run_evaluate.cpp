@@ -2,10 +2,12 @@
 // verdict, and every output as a document.
 
 #include <algorithm>
+#include <variant>
 
 #include "cbfstl/io/analysis/guiding_interval.hpp"
 #include "cbfstl/io/outputs/events_json.hpp"
 #include "cbfstl/io/outputs/people_csv.hpp"
+#include "cbfstl/io/outputs/plain_json.hpp"
 #include "cbfstl/io/outputs/scene_json.hpp"
 #include "cbfstl/io/outputs/summary_json.hpp"
 #include "cbfstl/io/outputs/trace_csv_writer.hpp"
@@ -17,7 +19,7 @@ namespace cbfstl::io::internal {
 namespace {
 
 /// The analysis' settings: the bodies the controller and the pedestrians used, the guiding
-/// phase, "in view" as the FOV rows define it, and the mission's reach tasks.
+/// phase and the mission's reach tasks.
 sim::MetricsSettings metrics_settings(const BuiltRun& built, const sim::Trace& trace,
                                       const std::optional<double>& detected) {
   const Scenario& scenario = *built.scenario;
@@ -25,18 +27,14 @@ sim::MetricsSettings metrics_settings(const BuiltRun& built, const sim::Trace& t
   sim::MetricsSettings settings;
   settings.robot_radius = controller.robot_radius;
   settings.user_radius = scenario.user.follower.radius;
-  // The guiding phase (scenario metrics.guiding, default detection .. end), and "in view" as
-  // the FOV rows define it: inside the sector and, with the band on, within its distances.
+  // The guiding phase (scenario metrics.guiding, default detection .. end); "in view" is the
+  // runner's, recorded per step (TraceRecord::user_view).
   const bool has_spec = scenario.specification.origin != SpecificationOrigin::kNone;
   const PhaseInterval phase = resolve_guiding_phase(
       scenario.guiding, trace, detected, has_spec ? &scenario.specification.parsed : nullptr,
       built.mission ? &built.mission->specification_barrier() : nullptr);
   settings.view_from = phase.from_s;
   settings.view_to = phase.to_s;
-  if (controller.fov.distance_band) {
-    settings.view_min_distance = controller.fov.min_distance;
-    settings.view_max_distance = controller.fov.max_distance;
-  }
   // Reach tasks (eventually, and the reach half of an until) end the time to goal and the
   // path's legs; freezing counts while one is pending.
   if (built.mission) {
@@ -97,16 +95,19 @@ EvaluatedRun evaluate_run(const BuiltRun& built, SimulatedRun simulated,
   RunData& data = outcome.data;
   data.trace = to_stl_trace(trace, names, input.columns);
   outcome.summary = summarize_run(input, trace, data.trace, names, metrics);
-  // Each JSON output is built once, as a document: its text is what the file gets, and its
-  // values are what the run's data keeps (plain_json: what read_run_data() would read back
-  // from the file), without writing the text and parsing it again.
   evaluated.summary = summary_document(outcome.summary);
   data.summary = plain_json(evaluated.summary);
   if (!options.write_files) return evaluated;  // only the verdict (`cbfstl batch`)
 
-  evaluated.events =
-      events_document(extract_events(trace, names, scenario.world, &people, metrics_settings));
-  data.events = plain_json(evaluated.events);
+  // The typed outputs the files are written from (write_run) and the report and the video
+  // draw from.
+  data.events = extract_events(trace, names, scenario.world, &people, metrics_settings);
+  for (Event& event : data.events) {
+    for (EventDetail& detail : event.details) {
+      // A text as events.json holds it (a task name from the scenario may not be UTF-8).
+      if (auto* text = std::get_if<std::string>(&detail.value)) *text = as_written(*text);
+    }
+  }
   // The static scene and the pedestrians over time, for the report and the video.
   SceneInput scene{.scenario = &scenario,
                    .runner = built.runner_settings,
@@ -116,8 +117,7 @@ EvaluatedRun evaluate_run(const BuiltRun& built, SimulatedRun simulated,
                                 : std::vector<SceneTask>{},
                    .spec_start = detected,
                    .people = &people};
-  evaluated.scene = scene_document(scene, trace);
-  data.scene = plain_json(evaluated.scene);
+  data.scene = make_scene(scene, trace);
   data.people = people_trace(scenario.crowd, people, trace);
   return evaluated;
 }

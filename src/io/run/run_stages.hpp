@@ -2,7 +2,7 @@
 // The four stages of io::run_scenario (cbfstl/io/run/run.hpp), each a function of the one before:
 //   build:    the robot, controller, missions, crowd motion and runner from the scenario;
 //   simulate: the closed loop, giving the trace and the pedestrians over time;
-//   evaluate: metrics, the verdict, and the outputs as documents (nothing written yet);
+//   evaluate: metrics, the verdict, and the outputs as typed data (nothing written yet);
 //   write:    the files, as independent jobs given to RunOptions::run_jobs.
 // The library starts no thread: whoever wants the files written in parallel says so through
 // run_jobs (`cbfstl run` does).
@@ -57,13 +57,11 @@ struct SimulatedRun {
   long qp_lines = 0;
 };
 
-/// The run judged, and its outputs as documents.
+/// The run judged, and its outputs as typed data (outcome.data) the files are written from.
 struct EvaluatedRun {
-  RunOutcome outcome;             ///< summary, preflight, data (files not written yet)
-  sim::MetricsSettings metrics;   ///< what the analysis measured with
-  nlohmann::ordered_json events;  ///< events.json (null unless RunOptions::write_files)
+  RunOutcome outcome;            ///< summary, preflight, data (files not written yet)
+  sim::MetricsSettings metrics;  ///< what the analysis measured with
   nlohmann::ordered_json summary;
-  nlohmann::ordered_json scene;  ///< scene.json (null unless RunOptions::write_files)
 };
 
 /// Stage 1. Throws cbfstl::Error for a setting the run cannot use.

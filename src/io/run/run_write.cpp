@@ -5,6 +5,8 @@
 #include <exception>
 
 #include "cbfstl/io/outputs/atomic_file.hpp"
+#include "cbfstl/io/outputs/events_json.hpp"
+#include "cbfstl/io/outputs/scene_json.hpp"
 #include "cbfstl/io/outputs/trace_csv_writer.hpp"
 #include "io/outputs/json_text.hpp"
 #include "io/run/run_stages.hpp"
@@ -32,14 +34,14 @@ void write_run(EvaluatedRun& evaluated, const RunOptions& options) {
   const std::filesystem::path people_path = options.out_dir / "people.csv";
   const RunData& data = evaluated.outcome.data;
   // trace.csv first: it is most of the writing (number text and the wait for the disk).
-  std::vector<std::function<void()>> jobs{
-      [&] { write_trace_csv_file(trace_path, data.trace); },
-      [&] { write_trace_csv_file(people_path, data.people); },
-      [&] {
-        write_file_atomically(events_path, json_file_text(evaluated.events));
-        write_file_atomically(summary_path, json_file_text(evaluated.summary));
-        write_file_atomically(scene_path, json_file_text(evaluated.scene));
-      }};
+  std::vector<std::function<void()>> jobs{[&] { write_trace_csv_file(trace_path, data.trace); },
+                                          [&] { write_trace_csv_file(people_path, data.people); },
+                                          [&] {
+                                            write_events_json(events_path, data.events);
+                                            write_file_atomically(
+                                                summary_path, json_file_text(evaluated.summary));
+                                            write_scene_json(scene_path, data.scene);
+                                          }};
   if (options.extra_output) jobs.emplace_back([&] { options.extra_output(data); });
   if (options.run_jobs) {
     options.run_jobs(jobs);

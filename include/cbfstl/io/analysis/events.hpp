@@ -4,6 +4,7 @@
 /// the controller's status, collisions. Written as events.json by
 /// cbfstl/io/outputs/events_json.hpp.
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -32,16 +33,21 @@ enum class EventKind {
   kEscapeStarted,  ///< the controller starts leading a standstill escape (control::Liveness)
   kEscapeEnded,    ///< the escape ends
   /// a step that violated a hard safety task's row (one event per step), naming the task
-  kSafetyTaskRelaxed,
+  kSafetyTaskRelaxed,  // keep last: kNumEventKinds counts up to it
 };
+inline constexpr int kNumEventKinds = static_cast<int>(EventKind::kSafetyTaskRelaxed) + 1;
 
 /// The name used in events.json, e.g. "task_completed".
 [[nodiscard]] std::string_view to_string(EventKind kind) noexcept;
+/// The kind with that name (to_string's inverse); none for an unknown name.
+[[nodiscard]] std::optional<EventKind> event_kind_named(std::string_view name) noexcept;
 
-/// One named detail of an event: a number (non-finite ones are written as null) or a text.
+/// One named detail of an event: a number (non-finite ones are written as null and read back
+/// as NaN) or a text.
 struct EventDetail {
   std::string key;
   std::variant<double, std::string> value;
+  bool operator==(const EventDetail&) const = default;
 };
 
 struct Event {
@@ -49,6 +55,7 @@ struct Event {
   int step = 0;       ///< the record's index in the trace
   EventKind kind = EventKind::kUserDetected;
   std::vector<EventDetail> details;  ///< per kind, listed in docs/outputs.md
+  bool operator==(const Event&) const = default;
 };
 
 /// The events of a trace, in step order and, within a step, in EventKind order (tasks in name

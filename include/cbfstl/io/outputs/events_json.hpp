@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "cbfstl/io/analysis/events.hpp"
 
@@ -19,5 +20,11 @@ namespace cbfstl::io {
 
 /// events_json into `path`, atomically (write_file_atomically).
 void write_events_json(const std::filesystem::path& path, std::span<const Event> events);
+
+/// The events of a parsed events.json, in file order (a null number reads as NaN). Throws
+/// cbfstl::Error naming the file (`name`), the field and the value, e.g.
+/// `run/events.json: [3].kind = "teleported": expected an event kind (docs/outputs.md)`.
+[[nodiscard]] std::vector<Event> events_from_json(const nlohmann::ordered_json& document,
+                                                  const std::string& name);
 
 }  // namespace cbfstl::io

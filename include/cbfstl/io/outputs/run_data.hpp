@@ -1,24 +1,32 @@
 #pragma once
 /// \file
-/// A run's outputs as data: what `cbfstl run` writes into its directory (docs/outputs.md), held
-/// in memory. run_scenario() returns it for the run it made; read_run_data() reads it back from
-/// a run directory, with the same values (the CSV numbers are shortest round-trip text, the JSON
-/// files are parsed from the text that was written), so the report and the video built from
-/// either are the same. The one reader of run directories: the report and the video use it.
+/// A run's outputs as typed data: what `cbfstl run` writes into its directory
+/// (docs/outputs.md), held in memory. run_scenario() returns it for the run it made and writes
+/// the files from it; read_run_data() reads the files back into the same fields, with the same
+/// values (the CSV numbers are shortest round-trip text; a number a JSON file writes as null
+/// reads back as none, +inf for an open task window, NaN for an event detail), so the report
+/// and the video built from either are the same. The one reader of run directories: the
+/// report and the video use it.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <vector>
 
+#include "cbfstl/io/analysis/events.hpp"
+#include "cbfstl/io/outputs/scene.hpp"
 #include "cbfstl/stl/trace.hpp"
 
 namespace cbfstl::io {
 
 struct RunData {
-  nlohmann::json scene;    ///< scene.json (format cbfstl-scene/1)
-  nlohmann::json summary;  ///< summary.json (null when not read, see RunDataParts)
-  nlohmann::json events;   ///< events.json, an array (null when not read)
-  stl::Trace trace;        ///< trace.csv
-  stl::Trace people;       ///< people.csv (same times as trace.csv)
+  Scene scene;                ///< scene.json
+  nlohmann::json summary;     ///< summary.json (null when not read, see RunDataParts)
+  std::vector<Event> events;  ///< events.json (empty when not read)
+  /// trace.csv. Always has the user.in_view column: a run directory written before the column
+  /// existed gets it computed once from fov.h1, fov.h2 and user.distance with the scene's
+  /// distance band (sim::user_in_view, sim::view_band), as the run computes it.
+  stl::Trace trace;
+  stl::Trace people;  ///< people.csv (same times as trace.csv)
 };
 
 /// Which files read_run_data() reads. A viewer of the motion (the video) needs only the scene
@@ -28,12 +36,15 @@ enum class RunDataParts {
   kSceneAndTraces,  ///< scene.json, trace.csv, people.csv
 };
 
-/// Reads and checks the run directory `dir`: the scene's format and top-level keys, a trace
-/// with rows and the columns every run has (robot.x, robot.y, robot.theta, user.x, user.y,
-/// user.distance, robot.speed, status), people.csv with the columns of the scene's pedestrians
-/// at trace.csv's times. Throws cbfstl::Error naming the file (and the line for a malformed
-/// one), e.g. `out/scene.json: cannot open: No such file or directory`,
-/// `out/summary.json:3: not valid JSON: ...`, `out/trace.csv: no column 'robot.x'`,
+/// Reads and checks the run directory `dir`: every field of scene.json and events.json
+/// (cbfstl/io/outputs/scene_json.hpp, events_json.hpp), a trace with rows and the columns every
+/// run has (robot.x, robot.y, robot.theta, user.x, user.y, user.distance, user.in_view or the
+/// FOV rows to compute it from, robot.speed, status), people.csv with the columns of the
+/// scene's pedestrians at trace.csv's times. Throws cbfstl::Error naming the file (and the line
+/// or the field for a malformed one), e.g.
+/// `out/scene.json: cannot open: No such file or directory`,
+/// `out/summary.json:3: not valid JSON: ...`, `out/scene.json: robot.radius: missing`,
+/// `out/trace.csv: no column 'robot.x'`,
 /// `out/people.csv:7: time 0.1 differs from trace.csv's 0.12 at the same row`.
 [[nodiscard]] RunData read_run_data(const std::filesystem::path& dir,
                                     RunDataParts parts = RunDataParts::kAll);

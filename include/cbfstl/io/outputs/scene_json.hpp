@@ -3,7 +3,9 @@
 /// scene.json: everything static a viewer of a run needs (the world, the robot's and the
 /// user's sizes and margins, the FOV sector, the pedestrians' names and radii, the tasks and
 /// their windows, the sim settings), so that the report and the video draw a run from its
-/// directory alone. Format `cbfstl-scene/1`, documented in docs/outputs.md.
+/// directory alone. Format `cbfstl-scene/1`, documented in docs/outputs.md. The run makes the
+/// typed Scene (cbfstl/io/outputs/scene.hpp) once; the file is written from it and read back
+/// into it.
 
 #include <array>
 #include <filesystem>
@@ -14,21 +16,13 @@
 #include <vector>
 
 #include "cbfstl/control/settings.hpp"
+#include "cbfstl/io/outputs/scene.hpp"
 #include "cbfstl/io/scenario/scenario.hpp"
 #include "cbfstl/sim/runner.hpp"
 #include "cbfstl/sim/trace.hpp"
 #include "cbfstl/stl/barrier.hpp"
 
 namespace cbfstl::io {
-
-/// One task of the specification as a viewer shows it.
-struct SceneTask {
-  std::string name;  ///< the task's name (trace.csv columns task.NAME.*)
-  std::string text;  ///< its source text
-  /// Its time window [a, b] on the specification clock [s] (b may be +inf); none when the task
-  /// has no window.
-  std::optional<std::array<double, 2>> window;
-};
 
 /// What scene.json describes: the scenario plus the settings the run actually used (after
 /// --seed, --duration and the run's own adjustments such as the sampling period).
@@ -48,17 +42,26 @@ struct SceneInput {
 [[nodiscard]] std::vector<SceneTask> scene_tasks(const stl::SpecificationBarrier& barrier,
                                                  std::span<const std::string> names);
 
-/// scene.json's text (two-space indented, ending with a newline). The world bounds enclose all
-/// geometry and the robot's, the user's and the pedestrians' positions over `trace`.
-/// Non-finite numbers are null. Throws cbfstl::Error if input.scenario is null.
-[[nodiscard]] std::string scene_json(const SceneInput& input,
-                                     std::span<const sim::TraceRecord> trace);
+/// The scene of a run: the world bounds enclose all geometry and the robot's, the user's and
+/// the pedestrians' positions over `trace`. Throws cbfstl::Error if input.scenario is null.
+[[nodiscard]] Scene make_scene(const SceneInput& input, std::span<const sim::TraceRecord> trace);
+
+/// scene.json's text (two-space indented, ending with a newline; none values are null).
+[[nodiscard]] std::string scene_json(const Scene& scene);
 /// The same as a JSON document (scene_json() is its text).
-[[nodiscard]] nlohmann::ordered_json scene_document(const SceneInput& input,
-                                                    std::span<const sim::TraceRecord> trace);
+[[nodiscard]] nlohmann::ordered_json scene_document(const Scene& scene);
 
 /// scene_json into `path`, atomically (write_file_atomically).
-void write_scene_json(const std::filesystem::path& path, const SceneInput& input,
-                      std::span<const sim::TraceRecord> trace);
+void write_scene_json(const std::filesystem::path& path, const Scene& scene);
+
+/// The scene from a parsed scene.json. Throws cbfstl::Error naming the file (`name`), the field
+/// and the bad value, e.g. `run/scene.json: robot.radius = "big": expected a number`,
+/// `run/scene.json: world.walls[2].b: missing`,
+/// `run/scene.json: format = "cbfstl-scene/9": expected "cbfstl-scene/1"`.
+[[nodiscard]] Scene scene_from_json(const nlohmann::ordered_json& document,
+                                    const std::string& name);
+
+/// The same from text; `name` stands for the file in messages (`NAME: not valid JSON: ...`).
+[[nodiscard]] Scene parse_scene_json(const std::string& text, const std::string& name);
 
 }  // namespace cbfstl::io

@@ -246,7 +246,10 @@ void bind_scenarios(py::module_& m) {
 
   py::class_<PyRunResult>(m, "RunResult", "The outcome of Scenario.run.")
       .def_property_readonly(
-          "summary", [](const PyRunResult& r) { return from_json(r.outcome.data.summary); },
+          "summary",
+          [](const PyRunResult& r) {
+            return from_json(io::summary_document(r.outcome.data.summary));
+          },
           "summary.json as a dict (docs/outputs.md).")
       .def_property_readonly(
           "trace", [](const PyRunResult& r) { return trace_dict(r.outcome.data.trace); },

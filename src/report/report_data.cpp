@@ -13,6 +13,7 @@
 #include "cbfstl/io/outputs/events_json.hpp"
 #include "cbfstl/io/outputs/plain_json.hpp"
 #include "cbfstl/io/outputs/scene_json.hpp"
+#include "cbfstl/io/outputs/summary_json.hpp"
 #include "report/number_text.hpp"
 
 namespace cbfstl::report {
@@ -304,7 +305,7 @@ void write_data(Sink& sink, const io::RunData& run, const ReportLimits& limits) 
   // files.
   out.append("{\"format\":\"cbfstl-report-data/1\",\"scene\":")
       .append(io::plain_json(io::scene_document(run.scene)).dump());
-  out.append(",\"summary\":").append(run.summary.dump());
+  out.append(",\"summary\":").append(io::plain_json(io::summary_document(run.summary)).dump());
   out.append(",\"events\":").append(io::plain_json(io::events_document(run.events)).dump());
   out.append(",");
   append_series(sink, run.trace, limits);

@@ -65,8 +65,7 @@ Counts check_run(const std::string& scenario_file, std::optional<double> max_dis
   const auto distance = column(data.trace, "user.distance");
   const io::SceneFov& fov = data.scene.fov;
   const sim::ViewBand band = sim::view_band(fov.distance_band, fov.min_distance, fov.max_distance);
-  const nlohmann::json& summary_fov = data.summary["fov"];
-  const double from = summary_fov["from_s"].get<double>(), to = summary_fov["to_s"].get<double>();
+  const double from = data.summary.guiding_from_s, to = data.summary.guiding_to_s;
   Counts counts;
   for (std::size_t r = 0; r < rows && r < flags.size() && r < in_view.size(); ++r) {
     const bool recorded = in_view[r] == 1.0;
@@ -83,7 +82,7 @@ Counts check_run(const std::string& scenario_file, std::optional<double> max_dis
   }
   EXPECT_GT(counts.phase_rows, 0);
   EXPECT_DOUBLE_EQ(static_cast<double>(counts.in_view_rows) / counts.phase_rows,
-                   summary_fov["in_view_ratio"].get<double>());
+                   data.summary.metrics.in_view_ratio);
   std::filesystem::remove_all(dir);
   return counts;
 }

@@ -6,6 +6,7 @@
 #include "cbfstl/io/outputs/events_json.hpp"
 #include "cbfstl/io/outputs/people_csv.hpp"
 #include "cbfstl/io/outputs/scene_json.hpp"
+#include "cbfstl/io/outputs/summary_json.hpp"
 #include "cbfstl/io/outputs/trace_csv_writer.hpp"
 
 namespace cbfstl::testing {
@@ -63,9 +64,11 @@ void write_sample_run(const SampleRun& run, const std::filesystem::path& dir) {
   io::write_people_csv_file(dir / "people.csv", run.scenario.crowd, people, run.trace);
   io::write_events_json(dir / "events.json",
                         io::extract_events(run.trace, run.task_names, run.scenario.world, &people));
-  io::write_file_atomically(dir / "summary.json",
-                            R"({"scenario": "sample", "seed": 1, "passed": true, "steps": )" +
-                                std::to_string(run.trace.size()) + "}\n");
+  io::RunSummary summary;
+  summary.scenario = "sample";
+  summary.seed = 1;
+  summary.metrics.steps = static_cast<int>(run.trace.size());
+  io::write_summary_json(dir / "summary.json", summary);
   io::SceneInput scene;
   scene.scenario = &run.scenario;
   scene.controller = run.scenario.controller;

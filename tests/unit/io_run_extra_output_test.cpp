@@ -46,7 +46,7 @@ TEST_F(RunExtraOutput, IsCalledOnceWithTheRunsFinalData) {
   int calls = 0;
   std::size_t rows = 0;
   std::size_t people_rows = 0;
-  nlohmann::json summary;
+  RunSummary summary;
   std::vector<Event> events;
   Scene scene;
   options_.extra_output = [&](const RunData& data) {
@@ -67,10 +67,10 @@ TEST_F(RunExtraOutput, IsCalledOnceWithTheRunsFinalData) {
   EXPECT_EQ(files.trace.size(), rows);
   EXPECT_EQ(files.people.size(), people_rows);
   EXPECT_EQ(files.people.size(), rows);
-  EXPECT_EQ(files.summary, summary);
+  cbfstl::testing::expect_same_summary(summary, files.summary);
   cbfstl::testing::expect_same_events(events, files.events);
   EXPECT_EQ(files.scene, scene);
-  EXPECT_FALSE(summary.empty());
+  EXPECT_EQ(summary.scenario, scenario_.name);
   EXPECT_TRUE(only_final_files());
 }
 
@@ -83,7 +83,7 @@ TEST_F(RunExtraOutput, TheDataEqualsTheFilesEvenForInvalidUtf8) {
   const RunData files = read_run_data(dir_);
   cbfstl::testing::expect_same_run_data(outcome.data, files);
   EXPECT_NE(outcome.data.scene.scenario.find("\xef\xbf\xbd"), std::string::npos);
-  const std::string name = outcome.data.summary["scenario"];
+  const std::string name = outcome.data.summary.scenario;
   EXPECT_EQ(name.find('\xff'), std::string::npos);
   EXPECT_NE(name.find("\xef\xbf\xbd"), std::string::npos);  // U+FFFD
   EXPECT_EQ(outcome.summary.scenario, scenario_.name);      // the typed summary keeps the bytes
@@ -96,7 +96,7 @@ TEST_F(RunExtraOutput, TheSummaryNamesThePedestrianModelOfTheScenario) {
     scenario_.crowd_motion.model = model;
     const RunOutcome outcome = run_scenario(scenario_, options_);
     EXPECT_EQ(outcome.summary.pedestrian_model, name);
-    EXPECT_EQ(outcome.data.summary["pedestrians"]["model"], name);
+    EXPECT_EQ(outcome.data.summary.pedestrian_model, name);
   }
 }
 

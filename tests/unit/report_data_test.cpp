@@ -131,7 +131,7 @@ TEST_F(ReportData, FramesStayWithinTheirBudgetAndKeepTheLastRow) {
 }
 
 TEST_F(ReportData, TextCannotCloseTheScriptElement) {
-  files_.summary["stl"]["specification"] = "always (x < 1) </script><b>";
+  files_.summary.specification = "always (x < 1) </script><b>";
   const std::string text = report_data_json(files_);
   EXPECT_EQ(text.find('<'), std::string::npos);
   EXPECT_EQ(nlohmann::json::parse(text)["summary"]["stl"]["specification"],

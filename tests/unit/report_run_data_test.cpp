@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/outputs/run_data.hpp"
@@ -44,7 +45,8 @@ class IoRunData : public ::testing::Test {
 TEST_F(IoRunData, ReadsAllFiveFiles) {
   const RunData files = read_run_data(dir_);
   EXPECT_EQ(files.scene.scenario, "sample");
-  EXPECT_EQ(files.summary["steps"], 50);
+  EXPECT_EQ(files.summary.scenario, "sample");
+  EXPECT_EQ(files.summary.metrics.steps, 50);
   ASSERT_FALSE(files.events.empty());  // the user is detected at step 5
   EXPECT_EQ(files.events.front().kind, EventKind::kUserDetected);
   EXPECT_EQ(files.events.front().step, 5);
@@ -57,7 +59,7 @@ TEST_F(IoRunData, TheSceneAndTracesAloneAreEnoughForAViewer) {
   std::filesystem::remove(dir_ / "summary.json");
   std::filesystem::remove(dir_ / "events.json");
   const RunData files = read_run_data(dir_, RunDataParts::kSceneAndTraces);
-  EXPECT_TRUE(files.summary.is_null());
+  EXPECT_TRUE(files.summary.scenario.empty());  // not read
   EXPECT_TRUE(files.events.empty());
   EXPECT_EQ(files.trace.size(), 50u);
   EXPECT_EQ(files.people.size(), 50u);
@@ -67,12 +69,9 @@ TEST_F(IoRunData, TheSceneAndTracesAloneAreEnoughForAViewer) {
 TEST_F(IoRunData, TheChecksApplyToDataInMemory) {
   RunData files = read_run_data(dir_);
   EXPECT_NO_THROW(check_run_data(files, dir_));
-  files.summary = nlohmann::json::array();
-  EXPECT_THROW(check_run_data(files, dir_), Error);
-  EXPECT_NO_THROW(check_run_data(files, dir_, RunDataParts::kSceneAndTraces));
   files.people = stl::Trace();
   try {
-    check_run_data(files, "run", RunDataParts::kSceneAndTraces);
+    check_run_data(files, "run");
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("run/people.csv: no column 'p0.x'"));
@@ -111,6 +110,23 @@ TEST_F(IoRunData, TheSceneAndTheEventsAreReadFieldByField) {
   overwrite(dir_ / "events.json",
             R"([{"time": 0.1, "step": 5, "kind": "user_detected", "details": {"d": true}}])");
   EXPECT_THAT(error_of(dir_), HasSubstr("events.json: [0].details.d = true: expected a number"));
+}
+
+TEST_F(IoRunData, TheSummaryIsReadFieldByField) {
+  std::ifstream in(dir_ / "summary.json");
+  nlohmann::ordered_json summary = nlohmann::ordered_json::parse(in);
+  summary["safety"]["collisions"] = -1;
+  overwrite(dir_ / "summary.json", summary.dump(2));
+  EXPECT_THAT(error_of(dir_), HasSubstr("summary.json: safety.collisions = -1: must be >= 0"));
+  summary["safety"]["collisions"] = 0;
+  summary["contacts"].erase("robot_caused");
+  overwrite(dir_ / "summary.json", summary.dump(2));
+  EXPECT_THAT(error_of(dir_), HasSubstr("summary.json: contacts.robot_caused: missing"));
+  summary["contacts"]["robot_caused"] = 0;
+  summary["expect"]["outcome"] = "maybe";
+  overwrite(dir_ / "summary.json", summary.dump(2));
+  EXPECT_THAT(error_of(dir_),
+              HasSubstr("summary.json: expect.outcome = \"maybe\": not a known name"));
 }
 
 // A run directory written before trace.csv had user.in_view: the column is computed once from

@@ -9,6 +9,7 @@
 #include "cbfstl/error.hpp"
 #include "cbfstl/io/outputs/events_json.hpp"
 #include "cbfstl/io/outputs/scene_json.hpp"
+#include "cbfstl/io/outputs/summary_json.hpp"
 #include "cbfstl/io/outputs/trace_csv_reader.hpp"
 #include "cbfstl/sim/user_view.hpp"
 
@@ -123,10 +124,7 @@ void check_people(const stl::Trace& people, const stl::Trace& trace, const Scene
 
 }  // namespace
 
-void check_run_data(const RunData& data, const std::filesystem::path& dir, RunDataParts parts) {
-  if (parts == RunDataParts::kAll) {
-    require(data.summary.is_object(), dir / "summary.json", "expected a JSON object");
-  }
+void check_run_data(const RunData& data, const std::filesystem::path& dir) {
   check_trace(data.trace, dir / "trace.csv");
   check_people(data.people, data.trace, data.scene, dir / "people.csv");
 }
@@ -143,8 +141,7 @@ RunData read_run_data(const std::filesystem::path& dir, RunDataParts parts) {
   data.scene = scene_from_json(read_json(scene_path), scene_path.string());
   if (parts == RunDataParts::kAll) {
     const auto summary_path = dir / "summary.json";
-    data.summary = read_json(summary_path);
-    require(data.summary.is_object(), summary_path, "expected a JSON object");
+    data.summary = summary_from_json(read_json(summary_path), summary_path.string());
     const auto events_path = dir / "events.json";
     data.events = events_from_json(read_json(events_path), events_path.string());
   }

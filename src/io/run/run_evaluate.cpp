@@ -7,7 +7,6 @@
 #include "cbfstl/io/analysis/guiding_interval.hpp"
 #include "cbfstl/io/outputs/events_json.hpp"
 #include "cbfstl/io/outputs/people_csv.hpp"
-#include "cbfstl/io/outputs/plain_json.hpp"
 #include "cbfstl/io/outputs/scene_json.hpp"
 #include "cbfstl/io/outputs/summary_json.hpp"
 #include "cbfstl/io/outputs/trace_csv_writer.hpp"
@@ -47,6 +46,22 @@ sim::MetricsSettings metrics_settings(const BuiltRun& built, const sim::Trace& t
     }
   }
   return settings;
+}
+
+// The summary with its texts as summary.json holds them (as_written: a name from the scenario
+// may not be UTF-8), so that the run's data equals what read_run_data() reads back.
+RunSummary summary_as_written(RunSummary s) {
+  for (std::string* text : {&s.scenario, &s.expect.reason, &s.pedestrian_model, &s.version,
+                            &s.specification, &s.guiding_phase}) {
+    *text = as_written(*text);
+  }
+  for (ConjunctSummary& c : s.conjuncts) c.text = as_written(c.text);
+  for (TaskSummary& t : s.tasks) {
+    t.name = as_written(t.name);
+    t.source = as_written(t.source);
+  }
+  for (sim::Contact& c : s.metrics.contacts.contacts) c.obstacle = as_written(c.obstacle);
+  return s;
 }
 
 }  // namespace
@@ -95,8 +110,7 @@ EvaluatedRun evaluate_run(const BuiltRun& built, SimulatedRun simulated,
   RunData& data = outcome.data;
   data.trace = to_stl_trace(trace, names, input.columns);
   outcome.summary = summarize_run(input, trace, data.trace, names, metrics);
-  evaluated.summary = summary_document(outcome.summary);
-  data.summary = plain_json(evaluated.summary);
+  data.summary = summary_as_written(outcome.summary);
   if (!options.write_files) return evaluated;  // only the verdict (`cbfstl batch`)
 
   // The typed outputs the files are written from (write_run) and the report and the video

@@ -61,7 +61,6 @@ struct SimulatedRun {
 struct EvaluatedRun {
   RunOutcome outcome;            ///< summary, preflight, data (files not written yet)
   sim::MetricsSettings metrics;  ///< what the analysis measured with
-  nlohmann::ordered_json summary;
 };
 
 /// Stage 1. Throws cbfstl::Error for a setting the run cannot use.

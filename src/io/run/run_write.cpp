@@ -7,8 +7,8 @@
 #include "cbfstl/io/outputs/atomic_file.hpp"
 #include "cbfstl/io/outputs/events_json.hpp"
 #include "cbfstl/io/outputs/scene_json.hpp"
+#include "cbfstl/io/outputs/summary_json.hpp"
 #include "cbfstl/io/outputs/trace_csv_writer.hpp"
-#include "io/outputs/json_text.hpp"
 #include "io/run/run_stages.hpp"
 
 namespace cbfstl::io::internal {
@@ -38,8 +38,7 @@ void write_run(EvaluatedRun& evaluated, const RunOptions& options) {
                                           [&] { write_trace_csv_file(people_path, data.people); },
                                           [&] {
                                             write_events_json(events_path, data.events);
-                                            write_file_atomically(
-                                                summary_path, json_file_text(evaluated.summary));
+                                            write_summary_json(summary_path, data.summary);
                                             write_scene_json(scene_path, data.scene);
                                           }};
   if (options.extra_output) jobs.emplace_back([&] { options.extra_output(data); });

@@ -62,7 +62,8 @@ struct RunOutcome {
   std::vector<std::filesystem::path> written;  ///< the files written, in order
   long qp_lines = 0;                           ///< QPs written to dump_qp
   bool cancelled = false;                      ///< RunOptions::may_write said no
-  /// What the files hold, as read_run_data(out_dir) would read it back.
+  /// What the files hold, as read_run_data(out_dir) would read it back (data.summary is a
+  /// copy of `summary`).
   RunData data;
   [[nodiscard]] bool passed() const noexcept { return io::passed(summary); }
 };

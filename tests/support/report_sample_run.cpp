@@ -6,6 +6,7 @@
 #include "cbfstl/io/outputs/events_json.hpp"
 #include "cbfstl/io/outputs/people_csv.hpp"
 #include "cbfstl/io/outputs/scene_json.hpp"
+#include "cbfstl/io/outputs/summary_json.hpp"
 #include "cbfstl/io/outputs/trace_csv_writer.hpp"
 
 namespace cbfstl::testing {
@@ -42,6 +43,7 @@ SampleRun sample_run(int steps) {
     const bool in_view = k < 20 || k >= 30;
     r.fov_h1 = in_view ? 0.3 : -0.2;
     r.fov_h2 = 0.4;
+    r.user_view = in_view ? sim::UserView::kInView : sim::UserView::kOutsideSector;
     r.status = k == 37 ? control::StepStatus::kRelaxed : control::StepStatus::kSolved;
     r.step_time_us = 10.0 + k;
     r.num_tasks = r.detected ? 1 : 0;  // no task entry before the clock starts
@@ -62,9 +64,11 @@ void write_sample_run(const SampleRun& run, const std::filesystem::path& dir) {
   io::write_people_csv_file(dir / "people.csv", run.scenario.crowd, people, run.trace);
   io::write_events_json(dir / "events.json",
                         io::extract_events(run.trace, run.task_names, run.scenario.world, &people));
-  io::write_file_atomically(dir / "summary.json",
-                            R"({"scenario": "sample", "seed": 1, "passed": true, "steps": )" +
-                                std::to_string(run.trace.size()) + "}\n");
+  io::RunSummary summary;
+  summary.scenario = "sample";
+  summary.seed = 1;
+  summary.metrics.steps = static_cast<int>(run.trace.size());
+  io::write_summary_json(dir / "summary.json", summary);
   io::SceneInput scene;
   scene.scenario = &run.scenario;
   scene.controller = run.scenario.controller;
@@ -72,7 +76,7 @@ void write_sample_run(const SampleRun& run, const std::filesystem::path& dir) {
   scene.tasks = {{"reach", "eventually[0,1] (x > 0.4)", std::array<double, 2>{0.0, 1.0}}};
   scene.spec_start = 0.1;
   scene.people = &people;
-  io::write_scene_json(dir / "scene.json", scene, run.trace);
+  io::write_scene_json(dir / "scene.json", io::make_scene(scene, run.trace));
 }
 
 std::filesystem::path fresh_directory(const std::string& name) {

@@ -31,10 +31,17 @@ struct ViewBand {
   double max_distance = std::numeric_limits<double>::infinity();
 };
 
-/// The band the FOV constraint keeps the user in: [min_distance, max_distance] with its
-/// distance_band rows, else none.
+/// The band of a FOV constraint: [min_distance, max_distance] when it has a distance band
+/// (cbf::FieldOfViewSettings::distance_band), none otherwise. The run and a reader of an old run
+/// directory both take the band from here.
+[[nodiscard]] inline ViewBand view_band(bool distance_band, double min_distance,
+                                        double max_distance) noexcept {
+  return distance_band ? ViewBand{min_distance, max_distance} : ViewBand{};
+}
+
+/// The same for FOV settings.
 [[nodiscard]] inline ViewBand view_band(const cbf::FieldOfViewSettings& fov) noexcept {
-  return fov.distance_band ? ViewBand{fov.min_distance, fov.max_distance} : ViewBand{};
+  return view_band(fov.distance_band, fov.min_distance, fov.max_distance);
 }
 
 /// Classifies one instant from the sector rows h1, h2 [m] and the robot-centre-to-user

@@ -5,7 +5,8 @@
 // the QP log, as `cbfstl run --dump-qp` writes it) and the log read back.
 //
 // Every solve is timed on its own; the counters report the median, p99 and max [ns], the
-// share of solves with the cone active and the number of solves. Arguments: certificate
+// share of solves with the cone active, the share answered by holding the last active set
+// (Solver::held_cone_solves) and the number of solves. Arguments: certificate
 // (1: the default SolverSettings; 0: as control::Controller's first QP runs it, without
 // the dual certificate and the least-violation search).
 // Run: bench_qp_replay --benchmark_counters_tabular=true
@@ -117,6 +118,8 @@ void BM_QpReplay(benchmark::State& state) {
   state.counters["cone_active"] =
       static_cast<double>(cone_active) / static_cast<double>(state.iterations());
   state.counters["problems"] = static_cast<double>(replay.problems.size());
+  state.counters["held_cone"] =
+      static_cast<double>(solver.held_cone_solves()) / static_cast<double>(state.iterations());
 }
 
 // One stretch of the sequence, solved in order (warm), for instruction counts of one class
@@ -150,11 +153,13 @@ BENCHMARK(BM_QpReplay)
     ->Arg(0)
     ->Arg(1);
 
-// 805-885: the speed cap binding step after step; 2000-2100: the cap free.
+// 805-885: the speed cap binding step after step; 1108-1150: the same under five active rows
+// and bounds; 2000-2100: the cap free.
 BENCHMARK(BM_QpReplayStretch)
     ->Apply(cbfstl::bench::fixed_iterations_from_env)
     ->ArgNames({"first", "last"})
     ->Args({805, 885})
+    ->Args({1108, 1150})
     ->Args({2000, 2100});
 
 }  // namespace

@@ -65,7 +65,9 @@ void diagonalise(ConeModel::Gram& A, Column& w, int r) noexcept {
 
 }  // namespace
 
-double ConeModel::root(double mu, double d) const noexcept {
+double ConeModel::root(double mu, double d) const noexcept { return root(mu, d, mu); }
+
+double ConeModel::root(double mu, double d, double start) const noexcept {
   Gram A = gram;
   Column w = r0;
   diagonalise(A, w, rows);
@@ -77,7 +79,7 @@ double ConeModel::root(double mu, double d) const noexcept {
   }
   double lower = 0.0;
   double upper = std::numeric_limits<double>::infinity();
-  double at = mu;
+  double at = start;
   bool zero_tried = false;
   for (int step = 0; step < kMaxSteps; ++step) {
     // f = ||r||^2 at mu' = at and its derivative; 1 + 2 delta lambda_i > 0 for mu' >= 0.
@@ -119,6 +121,43 @@ double ConeModel::root(double mu, double d) const noexcept {
     at = next;
   }
   return at;
+}
+
+bool ConeModel::residual_at(double delta, std::array<double, kMaxConeSize>& r) const noexcept {
+  // Positive definite for a multiplier that stays >= 0, as 2 mu M <= I.
+  std::array<std::array<double, kMaxConeSize>, kMaxConeSize> l{};
+  for (int j = 0; j < rows; ++j) {
+    double diag = 1.0 + 2.0 * delta * gram[j][j];
+    for (int k = 0; k < j; ++k) {
+      diag -= l[j][k] * l[j][k];
+    }
+    if (!(diag > 0.0)) {
+      return false;
+    }
+    l[j][j] = std::sqrt(diag);
+    for (int i = j + 1; i < rows; ++i) {
+      double x = 2.0 * delta * gram[i][j];
+      for (int k = 0; k < j; ++k) {
+        x -= l[i][k] * l[j][k];
+      }
+      l[i][j] = x / l[j][j];
+    }
+  }
+  for (int i = 0; i < rows; ++i) {  // L x = r0
+    double x = r0[i];
+    for (int k = 0; k < i; ++k) {
+      x -= l[i][k] * r[k];
+    }
+    r[i] = x / l[i][i];
+  }
+  for (int i = rows - 1; i >= 0; --i) {  // L^T r = x
+    double x = r[i];
+    for (int k = i + 1; k < rows; ++k) {
+      x -= l[k][i] * r[k];
+    }
+    r[i] = x / l[i][i];
+  }
+  return true;
 }
 
 }  // namespace cbfstl::qp::internal

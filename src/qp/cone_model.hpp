@@ -32,6 +32,12 @@ struct ConeModel {
   /// at most one step), or 0 when the model's residual at mu' = 0 is already within d. NaN
   /// when the model gives no slope (M r(mu) = 0: u does not move along C as mu changes).
   [[nodiscard]] double root(double mu, double d) const noexcept;
+  /// The same with the iterates starting at `start` >= 0 (where a root is expected) instead
+  /// of at mu.
+  [[nodiscard]] double root(double mu, double d, double start) const noexcept;
+  /// r(mu + delta) = (I + 2 delta M)^{-1} r(mu), by Cholesky; false where I + 2 delta M is
+  /// not positive definite (a delta < 0 beyond the model's reach).
+  [[nodiscard]] bool residual_at(double delta, std::array<double, kMaxConeSize>& r) const noexcept;
 };
 
 }  // namespace cbfstl::qp::internal

@@ -7,6 +7,7 @@
 /// [m + n, m + 2n), cone equalities [m + 2n, m + 2n + num_equalities).
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "cbfstl/qp/problem.hpp"
@@ -75,6 +76,18 @@ class ConstraintSet {
   void normal(int p, double* out) const noexcept;
   /// n_p^T u - rhs_p (+infinity for an infinite bound or a switched-off row).
   [[nodiscard]] double slack(int p, const Vector& u) const noexcept;
+  /// rhs_p, the same as slack's (-infinity for an infinite bound, a zero or switched-off row:
+  /// no u can make those active). Inline: the box prefix's start reads it for each bound.
+  [[nodiscard]] double rhs(int p) const noexcept {
+    if (p < m_) {
+      return rows_enabled_ && !is_zero_row(p) ? problem_->b[p] * inv_norm(p) - shift_
+                                              : -std::numeric_limits<double>::infinity();
+    }
+    if (p < m_ + 2 * n_) {
+      return p < m_ + n_ ? bound_value(p) : -bound_value(p);
+    }
+    return eq_sign_[eq(p)] * eq_rhs_[eq(p)];
+  }
   /// Slack below -tolerance(p) counts as violated.
   [[nodiscard]] double tolerance(int p) const noexcept;
   /// Turns equality p so that its current slack is <= 0 (equalities are handled as the

@@ -175,40 +175,9 @@ bool DualActiveSet::move_along_cone_n(ConstraintSet& set, const ConeMatrix& C,
                                       const ConeModel& model, double delta) noexcept {
   constexpr int n = N;
   const int rows = model.rows;
-  // (I + 2 delta M) s = r by Cholesky (r x r, r <= 3); positive definite for a multiplier
-  // that stays >= 0, as 2 mu M <= I.
-  std::array<std::array<double, kMaxConeSize>, kMaxConeSize> l{};
-  for (int j = 0; j < rows; ++j) {
-    double diag = 1.0 + 2.0 * delta * model.gram[j][j];
-    for (int k = 0; k < j; ++k) {
-      diag -= l[j][k] * l[j][k];
-    }
-    if (!(diag > 0.0)) {
-      return false;
-    }
-    l[j][j] = std::sqrt(diag);
-    for (int i = j + 1; i < rows; ++i) {
-      double x = 2.0 * delta * model.gram[i][j];
-      for (int k = 0; k < j; ++k) {
-        x -= l[i][k] * l[j][k];
-      }
-      l[i][j] = x / l[j][j];
-    }
-  }
   std::array<double, kMaxConeSize> s{};
-  for (int i = 0; i < rows; ++i) {  // L x = r
-    double x = model.r0[i];
-    for (int k = 0; k < i; ++k) {
-      x -= l[i][k] * s[k];
-    }
-    s[i] = x / l[i][i];
-  }
-  for (int i = rows - 1; i >= 0; --i) {  // L^T s = x
-    double x = s[i];
-    for (int k = i + 1; k < rows; ++k) {
-      x -= l[k][i] * s[k];
-    }
-    s[i] = x / l[i][i];
+  if (!model.residual_at(delta, s)) {
+    return false;
   }
   // t = J^T C^T s: its free part moves u, its active part the multipliers.
   std::array<double, n> g{};
@@ -521,39 +490,51 @@ void DualActiveSet::save_prefix(const ConstraintSet& set, const int* warm, int l
   c.valid = true;
 }
 
-// With u = J y, the active bounds N^T u = rhs read R^T y1 = rhs (J^T N = [R; 0]) and the
-// objective is 1/2 |y|^2 + (J^T f)^T y, so the minimiser over them has y1 = R^{-T} rhs,
-// y2 = -(J^T f)_2, and its multipliers (H u + f = N lambda, times J^T) R lambda = y1 +
-// (J^T f)_1. It starts the method only when lambda >= 0 (dual feasible).
+// With u = J y, the held constraints N^T u = rhs read R^T y1 = rhs (J^T N = [R; 0]) and the
+// objective is 1/2 |y|^2 + g^T y with g = J^T f, so the minimiser over them has
+// y1 = R^{-T} rhs, y2 = -g2, and its multipliers (H u + f = N lambda, times J^T)
+// R lambda = y1 + g1.
+template <int N>
+[[gnu::always_inline]] inline bool DualActiveSet::held_minimiser(
+    const ConstraintSet& set, const Square& J, const Square& R,
+    const std::array<int, kMaxVariables>& active, int q, std::array<double, kMaxVariables>& y,
+    std::array<double, kMaxVariables>& g) const noexcept {
+  constexpr int n = N;
+  const Vector& f = *f_;
+  for (int j = 0; j < n; ++j) {
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) {
+      s += J(i, j) * f[i];
+    }
+    g[j] = s;
+  }
+  for (int j = 0; j < q; ++j) {  // R^T y1 = rhs, forward
+    double s = set.rhs(active[j]);
+    if (!std::isfinite(s)) {
+      return false;  // an infinite bound (the box changed under a kept one) or a zero row
+    }
+    for (int k = 0; k < j; ++k) {
+      s -= R(k, j) * y[k];
+    }
+    y[j] = s / R(j, j);
+  }
+  for (int j = q; j < n; ++j) {
+    y[j] = -g[j];
+  }
+  return true;
+}
+
+// The kept bounds' minimiser starts the method only when its multipliers are >= 0 (dual
+// feasible).
 template <int N>
 bool DualActiveSet::restore_prefix(const ConstraintSet& set) noexcept {
   constexpr int n = N;
   const BoxPrefix& c = prefix_;
   const int q = c.q;
-  const Vector& f = *f_;
-  std::array<double, n> g{};  // J^T f
-  for (int j = 0; j < n; ++j) {
-    double s = 0.0;
-    for (int i = 0; i < n; ++i) {
-      s += c.J(i, j) * f[i];
-    }
-    g[j] = s;
-  }
-  std::array<double, n> y{};
-  for (int j = 0; j < q; ++j) {  // R^T y1 = rhs, forward
-    const int p = c.active[j];
-    const double bound = set.bound_value(p);
-    if (!std::isfinite(bound)) {
-      return false;  // the box changed under the kept bounds
-    }
-    double s = p < set.num_rows() + n ? bound : -bound;  // lower: u_j >= l; upper: -u_j >= -h
-    for (int k = 0; k < j; ++k) {
-      s -= c.R(k, j) * y[k];
-    }
-    y[j] = s / c.R(j, j);
-  }
-  for (int j = q; j < n; ++j) {
-    y[j] = -g[j];
+  std::array<double, kMaxVariables> y;  // entries [0, n) written by held_minimiser
+  std::array<double, kMaxVariables> g;
+  if (!held_minimiser<N>(set, c.J, c.R, c.active, q, y, g)) {
+    return false;
   }
   std::array<double, kMaxVariables> lambda{};
   bool dual_feasible = true;
@@ -563,7 +544,7 @@ bool DualActiveSet::restore_prefix(const ConstraintSet& set) noexcept {
       s -= c.R(j, k) * lambda[k];
     }
     lambda[j] = s / c.R(j, j);
-    dual_feasible = dual_feasible && lambda[j] >= 0.0;  // false for a NaN (infinite bound)
+    dual_feasible = dual_feasible && lambda[j] >= 0.0;
   }
   if (!dual_feasible) {
     return false;
@@ -596,6 +577,162 @@ bool DualActiveSet::restore_prefix(const ConstraintSet& set) noexcept {
     is_active_[active_[j]] = 1;
   }
   return true;
+}
+
+bool DualActiveSet::hold(const ConstraintSet& set, const int* warm, int num_warm,
+                         bool reuse_box_prefix) noexcept {
+  return with_size(
+      n_, [&](auto size) { return hold_n<size()>(set, warm, num_warm, reuse_box_prefix); });
+}
+
+template <int N>
+bool DualActiveSet::hold_n(const ConstraintSet& set, const int* warm, int num_warm,
+                           bool reuse_box_prefix) noexcept {
+  constexpr int n = N;
+  for (int j = 0; j < q_; ++j) {
+    is_active_[active_[j]] = 0;
+  }
+  q_ = 0;
+  if (num_warm > n) {
+    return false;  // more than n normals cannot be independent
+  }
+  int prefix = 0;
+  while (reuse_box_prefix && prefix < num_warm && set.is_bound(warm[prefix])) {
+    ++prefix;
+  }
+  // The kept factors serve when they hold every one of the leading bounds (a solve that
+  // found some of them satisfied keeps fewer).
+  const bool restored = prefix > 0 && prefix_matches(set, warm, prefix) && prefix_.q == prefix;
+  const Square& from = restored ? prefix_.J : *j0_;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      J_(i, j) = from(i, j);
+    }
+  }
+  j_diagonal_ = !restored && j0_diagonal_;
+  if (restored) {
+    for (int j = 0; j < prefix; ++j) {
+      for (int i = 0; i < n; ++i) {
+        R_(i, j) = prefix_.R(i, j);
+      }
+      active_[j] = prefix_.active[j];
+      is_active_[active_[j]] = 1;
+    }
+    q_ = prefix;
+  }
+  for (int w = q_; w < num_warm; ++w) {
+    const int p = warm[w];
+    if (p >= set.size() || is_active_[p] != 0 || set.is_equality(p)) {
+      return false;
+    }
+    set.normal(p, np_.data());
+    times_jt<N>(np_.data(), d_.data());
+    double d_norm2 = 0.0;
+    double tail2 = 0.0;
+    for (int j = 0; j < n; ++j) {
+      d_norm2 += d_[j] * d_[j];
+      tail2 += j >= q_ ? d_[j] * d_[j] : 0.0;
+    }
+    if (!(tail2 > kDependence * kDependence * d_norm2)) {
+      return false;  // dependent, or a zero (or not finite) row's zero normal
+    }
+    active_[q_] = p;
+    add_constraint<N>(set.is_bound(p));
+    is_active_[p] = 1;
+    if (q_ == prefix) {
+      save_prefix(set, warm, prefix);
+    }
+  }
+  return held_minimiser<N>(set, J_, R_, active_, q_, held_y_, held_g_);
+}
+
+void DualActiveSet::held_cone_model(const ConeMatrix& C, const Vector& c,
+                                    ConeModel& model) noexcept {
+  with_size(n_, [&](auto size) { held_cone_model_n<size()>(C, c, model); });
+}
+
+template <int N>
+void DualActiveSet::held_cone_model_n(const ConeMatrix& C, const Vector& c,
+                                      ConeModel& model) noexcept {
+  constexpr int n = N;
+  const auto rows = static_cast<int>(C.rows());
+  model.rows = rows;
+  for (int a = 0; a < rows; ++a) {
+    std::array<double, n> row{};  // C's row a (its stride is a run-time size)
+    for (int i = 0; i < n; ++i) {
+      row[i] = C(a, i);
+    }
+    auto& w = held_w_[a];
+    double r = c[a];
+    for (int j = 0; j < n; ++j) {
+      double s = 0.0;
+      for (int i = 0; i < n; ++i) {
+        s += J_(i, j) * row[i];
+      }
+      w[j] = s;
+      r += s * held_y_[j];
+    }
+    model.r0[a] = r;
+  }
+  for (int a = 0; a < rows; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      double s = 0.0;
+      for (int j = 0; j < n; ++j) {  // over the free columns j >= q, the others masked
+        s += j >= q_ ? held_w_[a][j] * held_w_[b][j] : 0.0;
+      }
+      model.gram[a][b] = s;
+      model.gram[b][a] = s;
+    }
+  }
+}
+
+bool DualActiveSet::move_held(ConstraintSet& set, const ConeModel& model, double mu) noexcept {
+  return with_size(n_, [&](auto size) { return move_held_n<size()>(set, model, mu); });
+}
+
+template <int N>
+bool DualActiveSet::move_held_n(ConstraintSet& set, const ConeModel& model, double mu) noexcept {
+  constexpr int n = N;
+  const int rows = model.rows;
+  std::array<double, kMaxConeSize> s{};
+  if (!model.residual_at(mu, s)) {
+    return false;
+  }
+  // v = 2 mu W^T s, the cone's part of the stationarity condition in y.
+  std::array<double, n> v{};
+  for (int j = 0; j < n; ++j) {
+    double x = 0.0;
+    for (int a = 0; a < rows; ++a) {
+      x += held_w_[a][j] * s[a];
+    }
+    v[j] = 2.0 * mu * x;
+  }
+  std::array<double, n> y{};
+  for (int j = 0; j < n; ++j) {
+    y[j] = j < q_ ? held_y_[j] : -held_g_[j] - v[j];
+  }
+  u_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    double x = 0.0;
+    for (int j = 0; j < n; ++j) {
+      x += J_(i, j) * y[j];
+    }
+    u_[i] = x;
+  }
+  bool dual_feasible = true;
+  for (int j = q_ - 1; j >= 0; --j) {  // R lambda = y1 + g1 + v1, backward
+    double x = y[j] + held_g_[j] + v[j];
+    for (int k = j + 1; k < q_; ++k) {
+      x -= R_(j, k) * lambda_[k];
+    }
+    lambda_[j] = x / R_(j, j);
+    dual_feasible = dual_feasible && lambda_[j] >= 0.0;  // (no equality is held)
+  }
+  if (!dual_feasible) {
+    return false;
+  }
+  double slack = 0.0;
+  return set.most_violated(u_, is_active_, slack) < 0;
 }
 
 template <int N>

@@ -60,6 +60,26 @@ class DualActiveSet {
                   int& iterations, bool reuse_box_prefix = true) noexcept;
   /// Solves that started from a kept BoxPrefix (a measure for tests and benchmarks).
   [[nodiscard]] long box_prefix_starts() const noexcept { return box_prefix_starts_; }
+  /// The steady solve of a control loop in which one cone binds, in three calls: hold the
+  /// last active set, measure the cone there, move to the cone's root and verify.
+  ///
+  /// hold() makes warm[0..num_warm) the active set without running the method: their
+  /// factors (a kept BoxPrefix for the leading box bounds where it matches, else added and
+  /// kept) and the minimiser over them held as equalities, as y = J^{-1} u. False, leaving
+  /// the state of no use, when one of them is an equality, an infinite bound or a zero row,
+  /// or depends on the ones before it.
+  [[nodiscard]] bool hold(const ConstraintSet& set, const int* warm, int num_warm,
+                          bool reuse_box_prefix) noexcept;
+  /// After hold(): the cone ||C u + c|| <= d's model at that minimiser (mu = 0, the factor
+  /// of H): r0 = C u + c and M = (C J2)(C J2)^T (qp/cone_model.hpp).
+  void held_cone_model(const ConeMatrix& C, const Vector& c, ConeModel& model) noexcept;
+  /// After held_cone_model(): u and the multipliers at the optimum of the problem with the
+  /// cone's squared form at multiplier mu (> 0) and the held active set, in closed form
+  /// (y2 = -(J^T f)_2 - 2 mu W2^T s, R lambda = y1 + (J^T f)_1 + 2 mu W1^T s, W = C J and
+  /// s = (I + 2 mu M)^{-1} r0 the residual there). Returns whether that is the optimum of
+  /// the problem: every inequality multiplier >= 0 and no constraint of `set` violated (one
+  /// scan). The cone's own gap at u is the caller's to check.
+  [[nodiscard]] bool move_held(ConstraintSet& set, const ConeModel& model, double mu) noexcept;
 
   [[nodiscard]] const Vector& u() const noexcept { return u_; }
   [[nodiscard]] int num_active() const noexcept { return q_; }
@@ -118,6 +138,20 @@ class DualActiveSet {
   void save_prefix(const ConstraintSet& set, const int* warm, int length) noexcept;
   template <int N>
   [[nodiscard]] bool restore_prefix(const ConstraintSet& set) noexcept;
+  template <int N>
+  [[nodiscard]] bool hold_n(const ConstraintSet& set, const int* warm, int num_warm,
+                            bool reuse_box_prefix) noexcept;
+  template <int N>
+  void held_cone_model_n(const ConeMatrix& C, const Vector& c, ConeModel& model) noexcept;
+  template <int N>
+  [[nodiscard]] bool move_held_n(ConstraintSet& set, const ConeModel& model, double mu) noexcept;
+  // The minimiser with active[0..q) held as equalities, for the factors J, R they leave, as
+  // y = J^{-1} u, and g = J^T f; false when a right-hand side is not finite.
+  template <int N>
+  [[nodiscard]] bool held_minimiser(const ConstraintSet& set, const Square& J, const Square& R,
+                                    const std::array<int, kMaxVariables>& active, int q,
+                                    std::array<double, kMaxVariables>& y,
+                                    std::array<double, kMaxVariables>& g) const noexcept;
 
   int n_ = 0;
   int q_ = 0;
@@ -141,6 +175,11 @@ class DualActiveSet {
   std::array<double, kMaxVariables> lambda_{};
   std::vector<char> is_active_;
   BoxPrefix prefix_;
+  // The held solve's state between its calls: y = J^{-1} u and g = J^T f at the held
+  // minimiser, W = C J for the cone (row by row).
+  std::array<double, kMaxVariables> held_y_{};
+  std::array<double, kMaxVariables> held_g_{};
+  std::array<std::array<double, kMaxVariables>, kMaxConeSize> held_w_{};
 };
 
 }  // namespace cbfstl::qp::internal

@@ -80,6 +80,11 @@ constexpr double kHeldReach = 0.5;
 // Where only the multipliers move with mu, the step goes this multiple of the way to the
 // first multiplier's zero, so that its row has left the active set there.
 constexpr double kPastBreakpoint = 1.01;
+// The held cone solve (Workspace::solve_held_cone) moves mu from 0 to its root in one step
+// from the factor of H: the residual's part along C changes from ||r(0)|| to d, and the step
+// carries rounding of ~eps ||r(0)||. Only while ||r(0)|| <= this multiple of d (two digits at
+// most), as the speed cap is, when the command the cap cuts is within 100 times the cap.
+constexpr double kHeldSpan = 1e2;
 
 bool finite(double x) noexcept { return std::isfinite(x); }
 
@@ -128,6 +133,10 @@ struct Solver::Workspace {
   [[nodiscard]] bool inner_binding(int level) const noexcept;  // a cone below level binds
   double held_root(int level) noexcept;                        // ConeModel's next mu
   double nested_newton(int level) noexcept;                    // Newton's, inner cones binding
+  // The steady solve with one cone binding, tried where the one cone bound at the last answer
+  // (inline: every solve of a control loop asks).
+  [[nodiscard]] bool solve_held_cone() noexcept;
+  [[nodiscard]] bool one_cone_bound() const noexcept { return num_soc == 1 && mu[soc[0]] > 0.0; }
   GiOutcome solve_qp(double shift, bool rows) noexcept;
   double cone_gap(int k) noexcept;     // ||C_k u + c_k|| - d_k; C_k u + c_k into scratch
   void cone_gradient(int k) noexcept;  // its C_k^T (C_k u + c_k), after cone_gap(k)
@@ -152,8 +161,9 @@ struct Solver::Workspace {
   internal::Scratch scratch;
   int iterations = 0;
   int iteration_limit = 0;
-  bool capped = false;      // some cone's mu hit the cap during the last solve_qp
-  bool gi_holds_h = false;  // gi's factorisation is that of H itself (all mu = 0)
+  bool capped = false;        // some cone's mu hit the cap during the last solve_qp
+  bool gi_holds_h = false;    // gi's factorisation is that of H itself (all mu = 0)
+  long held_cone_solves = 0;  // solves answered by solve_held_cone
 };
 
 bool Solver::Workspace::check_and_factor(const Problem& p, const Result& result) noexcept {
@@ -462,6 +472,45 @@ double Solver::Workspace::held_root(int level) noexcept {
   return scratch.model.root(mu[k], cone.d);
 }
 
+// The steady solve of a control loop with a binding cone (the speed cap): the last answer's
+// active set is optimal again, at another mu. With that set held on the factor of H itself
+// (no cone factor, the kept box bounds reused), the cone's residual is exactly its model's
+// from mu = 0 on, so the root and the point and multipliers there follow in closed form
+// (DualActiveSet::hold, held_cone_model, move_held; ConeModel::root from the last mu). The
+// answer is the method's: the KKT conditions at it are checked (the multipliers' signs, one
+// scan of the constraints, the cone's gap at u); where any check fails, the method runs as
+// usual.
+bool Solver::Workspace::solve_held_cone() noexcept {
+  const int k = soc[0];
+  const Cone& cone = problem->cones[k];
+  use_h_factor();
+  if (!gi.hold(set, warm.active.data(), warm.num_active, settings.reuse_box_prefix)) {
+    return false;
+  }
+  gi.held_cone_model(cone.C, cone.c, scratch.model);
+  double norm2 = 0.0;
+  for (int j = 0; j < scratch.model.rows; ++j) {
+    norm2 += scratch.model.r0[j] * scratch.model.r0[j];
+  }
+  const double d = cone.d;
+  if (!(norm2 > d * d && norm2 <= kHeldSpan * kHeldSpan * d * d)) {
+    return false;  // not binding with this active set, or too far out for one step
+  }
+  const double root = scratch.model.root(0.0, d, mu[k]);
+  if (!(root > 0.0 && root <= kMuCap * cone_state[k].mu_scale) ||
+      !gi.move_held(set, scratch.model, root)) {
+    return false;
+  }
+  const double gap = cone_gap(k);
+  if (!(std::abs(gap) <= kConeTolerance * std::max(1.0, d))) {
+    return false;
+  }
+  mu[k] = root;
+  iterations = 1;  // one step on mu
+  ++held_cone_solves;
+  return true;
+}
+
 // With an inner cone binding too, one Newton step on psi = 1/||r|| - 1/d: psi' = 2 g^T G g /
 // ||r||^3, G the reduced inverse Hessian, less the part each inner binding cone takes back to
 // stay on its boundary.
@@ -685,6 +734,8 @@ const SolverSettings& Solver::settings() const noexcept { return workspace_->set
 
 long Solver::box_prefix_starts() const noexcept { return workspace_->gi.box_prefix_starts(); }
 
+long Solver::held_cone_solves() const noexcept { return workspace_->held_cone_solves; }
+
 void Solver::reset() noexcept { workspace_->warm.forget(); }
 
 namespace {
@@ -721,7 +772,8 @@ Status Solver::solve(const Problem& problem, Result& result) noexcept {
   Status status = Status::kInfeasible;
   GiOutcome outcome = GiOutcome::kInfeasible;
   if (hard_consistent) {
-    outcome = ws.solve_qp(0.0, true);
+    outcome =
+        ws.one_cone_bound() && ws.solve_held_cone() ? GiOutcome::kOptimal : ws.solve_qp(0.0, true);
   }
   // The method's scan of the rows checks each for NaN and infinity and finds the zero rows;
   // without a scan of them all (no optimum), one pass here. A row found not finite was never

@@ -69,6 +69,10 @@ class Solver {
   /// Solves so far that started from kept box-bound factors (SolverSettings::
   /// reuse_box_prefix); for tests and benchmarks.
   [[nodiscard]] long box_prefix_starts() const noexcept;
+  /// Solves so far answered by holding the last active set with one binding cone (the
+  /// steady solve of a control loop under a speed cap; docs/design/qp-solver.md), for tests
+  /// and benchmarks.
+  [[nodiscard]] long held_cone_solves() const noexcept;
 
   [[nodiscard]] const SolverSettings& settings() const noexcept;
 

@@ -771,9 +771,12 @@ Status Solver::solve(const Problem& problem, Result& result) noexcept {
 
   Status status = Status::kInfeasible;
   GiOutcome outcome = GiOutcome::kInfeasible;
-  if (hard_consistent) {
-    outcome =
-        ws.one_cone_bound() && ws.solve_held_cone() ? GiOutcome::kOptimal : ws.solve_qp(0.0, true);
+  // A held answer keeps the warm start's active set as it was, bounds first.
+  const bool held = hard_consistent && ws.one_cone_bound() && ws.solve_held_cone();
+  if (held) {
+    outcome = GiOutcome::kOptimal;
+  } else if (hard_consistent) {
+    outcome = ws.solve_qp(0.0, true);
   }
   // The method's scan of the rows checks each for NaN and infinity and finds the zero rows;
   // without a scan of them all (no optimum), one pass here. A row found not finite was never
@@ -846,7 +849,9 @@ Status Solver::solve(const Problem& problem, Result& result) noexcept {
     ws.fill_point(result, Status::kInfeasible,
                   ws.gi.u().cwiseMax(problem.lower).cwiseMin(problem.upper));
   }
-  ws.bounds_first();
+  if (!held) {
+    ws.bounds_first();
+  }
   ws.warm.mu = ws.mu;
   return result.status;
 }

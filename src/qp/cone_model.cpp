@@ -19,6 +19,25 @@ using Column = std::array<double, kMaxConeSize>;
 // Eigenvalues of the symmetric r x r matrix A (overwritten) by cyclic Jacobi rotations, each
 // also applied to w, which ends as Q^T w. For r = 2 one rotation is exact.
 void diagonalise(ConeModel::Gram& A, Column& w, int r) noexcept {
+  if (r == 2) {
+    // The planar speed cap's model, at every cone step: the one rotation, written out
+    // (the sweep's loops and convergence test cost more than the rotation itself).
+    if (A[0][1] == 0.0) {
+      return;
+    }
+    const double theta = (A[1][1] - A[0][0]) / (2.0 * A[0][1]);
+    const double t = std::copysign(1.0, theta) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+    const double c = 1.0 / std::sqrt(t * t + 1.0);
+    const double s = t * c;
+    A[0][0] -= t * A[0][1];  // the rotated diagonal (Golub and Van Loan, the Jacobi method)
+    A[1][1] += t * A[0][1];
+    A[0][1] = 0.0;
+    A[1][0] = 0.0;
+    const double w0 = w[0];
+    w[0] = c * w0 - s * w[1];
+    w[1] = s * w0 + c * w[1];
+    return;
+  }
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     double off = 0.0;
     double diag = 0.0;
@@ -124,9 +143,22 @@ double ConeModel::root(double mu, double d, double start) const noexcept {
 }
 
 bool ConeModel::residual_at(double delta, std::array<double, kMaxConeSize>& r) const noexcept {
+  static_assert(kMaxConeSize == 3, "residual_at lists the sizes 1..3");
+  switch (rows) {  // with the size fixed, the loops unroll (the speed cap's 2 at every step)
+    case 1:
+      return residual_at_n<1>(delta, r);
+    case 2:
+      return residual_at_n<2>(delta, r);
+    default:
+      return residual_at_n<3>(delta, r);
+  }
+}
+
+template <int R>
+bool ConeModel::residual_at_n(double delta, std::array<double, kMaxConeSize>& r) const noexcept {
   // Positive definite for a multiplier that stays >= 0, as 2 mu M <= I.
   std::array<std::array<double, kMaxConeSize>, kMaxConeSize> l{};
-  for (int j = 0; j < rows; ++j) {
+  for (int j = 0; j < R; ++j) {
     double diag = 1.0 + 2.0 * delta * gram[j][j];
     for (int k = 0; k < j; ++k) {
       diag -= l[j][k] * l[j][k];
@@ -135,7 +167,7 @@ bool ConeModel::residual_at(double delta, std::array<double, kMaxConeSize>& r) c
       return false;
     }
     l[j][j] = std::sqrt(diag);
-    for (int i = j + 1; i < rows; ++i) {
+    for (int i = j + 1; i < R; ++i) {
       double x = 2.0 * delta * gram[i][j];
       for (int k = 0; k < j; ++k) {
         x -= l[i][k] * l[j][k];
@@ -143,16 +175,16 @@ bool ConeModel::residual_at(double delta, std::array<double, kMaxConeSize>& r) c
       l[i][j] = x / l[j][j];
     }
   }
-  for (int i = 0; i < rows; ++i) {  // L x = r0
+  for (int i = 0; i < R; ++i) {  // L x = r0
     double x = r0[i];
     for (int k = 0; k < i; ++k) {
       x -= l[i][k] * r[k];
     }
     r[i] = x / l[i][i];
   }
-  for (int i = rows - 1; i >= 0; --i) {  // L^T r = x
+  for (int i = R - 1; i >= 0; --i) {  // L^T r = x
     double x = r[i];
-    for (int k = i + 1; k < rows; ++k) {
+    for (int k = i + 1; k < R; ++k) {
       x -= l[k][i] * r[k];
     }
     r[i] = x / l[i][i];

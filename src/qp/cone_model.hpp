@@ -38,6 +38,11 @@ struct ConeModel {
   /// r(mu + delta) = (I + 2 delta M)^{-1} r(mu), by Cholesky; false where I + 2 delta M is
   /// not positive definite (a delta < 0 beyond the model's reach).
   [[nodiscard]] bool residual_at(double delta, std::array<double, kMaxConeSize>& r) const noexcept;
+
+ private:
+  template <int R>
+  [[nodiscard]] bool residual_at_n(double delta,
+                                   std::array<double, kMaxConeSize>& r) const noexcept;
 };
 
 }  // namespace cbfstl::qp::internal

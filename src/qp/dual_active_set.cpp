@@ -493,7 +493,8 @@ void DualActiveSet::save_prefix(const ConstraintSet& set, const int* warm, int l
 // With u = J y, the held constraints N^T u = rhs read R^T y1 = rhs (J^T N = [R; 0]) and the
 // objective is 1/2 |y|^2 + g^T y with g = J^T f, so the minimiser over them has
 // y1 = R^{-T} rhs, y2 = -g2, and its multipliers (H u + f = N lambda, times J^T)
-// R lambda = y1 + g1.
+// R lambda = y1 + g1. Inlined into both callers: called, its arrays went through memory and
+// every box-prefix start cost ~50 instructions more (callgrind, replayed QPs 2000-2100).
 template <int N>
 [[gnu::always_inline]] inline bool DualActiveSet::held_minimiser(
     const ConstraintSet& set, const Square& J, const Square& R,

@@ -96,6 +96,20 @@ double ConeModel::root(double mu, double d, double start) const noexcept {
     lambda[i] = std::max(A[i][i], 0.0);  // rounding below 0 for a semidefinite M
     w2[i] = w[i] * w[i];
   }
+  if (rows == 2) {
+    // One free direction along C (M of rank one to rounding, as with one column of the factor
+    // free): ||r||^2 = w_big^2 / (1 + 2 delta lambda_big)^2 + w_small^2, whose root is closed
+    // form. Where it lies below 0 or is not reached, the iteration below decides.
+    const int big = lambda[0] >= lambda[1] ? 0 : 1;
+    const int small = 1 - big;
+    const double rest = d * d - w2[small];
+    if (lambda[small] <= kEps * lambda[big] && rest > 0.0 && w2[big] > 0.0) {
+      const double next = mu + (std::sqrt(w2[big] / rest) - 1.0) / (2.0 * lambda[big]);
+      if (next >= 0.0) {
+        return next;
+      }
+    }
+  }
   double lower = 0.0;
   double upper = std::numeric_limits<double>::infinity();
   double at = start;

@@ -31,6 +31,7 @@ struct ConeModel {
   /// (concave and increasing in mu', so the iterates approach the root from below after
   /// at most one step), or 0 when the model's residual at mu' = 0 is already within d. NaN
   /// when the model gives no slope (M r(mu) = 0: u does not move along C as mu changes).
+  /// A two-row model of rank one (one free direction) has its root in closed form.
   [[nodiscard]] double root(double mu, double d) const noexcept;
   /// The same with the iterates starting at `start` >= 0 (where a root is expected) instead
   /// of at mu.

@@ -123,6 +123,10 @@ TEST(IoScenarioWarnings, TheUserStartingOutOfView) {
       ElementsAre(HasSubstr("3.5 m from the robot, beyond controller.fov.max_distance 3 m")));
   // Not detected at the start (beyond the range), or no FOV rows: nothing to say.
   EXPECT_THAT(warnings_of("user: {initial: [5, 0]}\n"), IsEmpty());
+  // Nor outside the detection sensor's sector (sim::Detector decides, as in the run).
+  EXPECT_THAT(warnings_of("user: {initial: [1.5, 0], detection: {use_sector: true, "
+                          "sector_bearing: 180 deg}}\n"),
+              IsEmpty());
   EXPECT_THAT(warnings_of("user: {initial: [1.5, 0]}\ncontroller: {enable_fov: false}\n"),
               IsEmpty());
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cbfstl/cbf/field_of_view.hpp"
+#include "cbfstl/sim/detection.hpp"
 #include "cbfstl/sim/user_view.hpp"
 #include "common/number_format.hpp"
 #include "io/scenario/yaml_sections.hpp"
@@ -78,14 +79,18 @@ void warn_robot_start(YamlContext& context, const Scenario& scenario) {
   }
 }
 
-// A user perceived at the first step but outside the FOV: its rows start violated, so the run
-// starts relaxed and, with the view required over the guiding phase, out of view.
+// A user detected at the first step (sim::Detector, its sector too) but outside the FOV: its rows
+// start violated, so the run starts relaxed and, with the view required over the guiding phase, out
+// of view.
 void warn_user_start_out_of_view(YamlContext& context, const Scenario& scenario) {
   const control::ControllerSettings& controller = scenario.controller;
   const Eigen::Vector2d p = scenario.robot.initial.head<2>();
   const Eigen::Vector2d position = scenario.user.initial.position;
+  if (!controller.enable_fov ||
+      !sim::Detector(scenario.user.detection).detectable(scenario.robot.initial, position)) {
+    return;
+  }
   const double distance = (position - p).norm();
-  if (!controller.enable_fov || !(distance <= scenario.user.detection.range)) return;
   const cbf::User user{position, Eigen::Vector2d::Zero(), scenario.user.follower.radius};
   cbf::TermInput input;
   input.x = scenario.robot.initial;

@@ -259,22 +259,31 @@ GiOutcome DualActiveSet::solve(ConstraintSet& set, const int* warm, int num_warm
   });
 }
 
-template <int N>
-GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_warm,
-                                 int iteration_limit, int& iterations,
-                                 bool reuse_box_prefix) noexcept {
-  constexpr int n = N;
+void DualActiveSet::clear_active() noexcept {
   for (int j = 0; j < q_; ++j) {
     is_active_[active_[j]] = 0;
   }
   q_ = 0;
+}
 
-  // The leading warm entries that are box bounds: the factors they leave are kept.
+int DualActiveSet::leading_bounds(const ConstraintSet& set, const int* warm, int num_warm,
+                                  bool reuse_box_prefix) noexcept {
   int prefix = 0;
   while (reuse_box_prefix && prefix < num_warm && prefix < kMaxVariables &&
          set.is_bound(warm[prefix])) {
     ++prefix;
   }
+  return prefix;
+}
+
+template <int N>
+GiOutcome DualActiveSet::solve_n(ConstraintSet& set, const int* warm, int num_warm,
+                                 int iteration_limit, int& iterations,
+                                 bool reuse_box_prefix) noexcept {
+  constexpr int n = N;
+  clear_active();
+  // The leading warm entries that are box bounds: the factors they leave are kept.
+  const int prefix = leading_bounds(set, warm, num_warm, reuse_box_prefix);
   int warm_pos = 0;
   bool save_pending = false;
   if (prefix > 0 && prefix_matches(set, warm, prefix) && restore_prefix<N>(set)) {
@@ -590,17 +599,11 @@ template <int N>
 bool DualActiveSet::hold_n(const ConstraintSet& set, const int* warm, int num_warm,
                            bool reuse_box_prefix) noexcept {
   constexpr int n = N;
-  for (int j = 0; j < q_; ++j) {
-    is_active_[active_[j]] = 0;
-  }
-  q_ = 0;
+  clear_active();
   if (num_warm > n) {
     return false;  // more than n normals cannot be independent
   }
-  int prefix = 0;
-  while (reuse_box_prefix && prefix < num_warm && set.is_bound(warm[prefix])) {
-    ++prefix;
-  }
+  const int prefix = leading_bounds(set, warm, num_warm, reuse_box_prefix);
   // The kept factors serve when they hold every one of the leading bounds (a solve that
   // found some of them satisfied keeps fewer).
   const bool restored = prefix > 0 && prefix_matches(set, warm, prefix) && prefix_.q == prefix;

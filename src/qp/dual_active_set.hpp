@@ -133,6 +133,12 @@ class DualActiveSet {
   template <int N>
   [[nodiscard]] bool move_along_cone_n(ConstraintSet& set, const ConeMatrix& C,
                                        const ConeModel& model, double delta) noexcept;
+  /// Empties the active set (the start of every solve).
+  void clear_active() noexcept;
+  /// How many of the leading warm entries are box bounds (0 without reuse_box_prefix): the
+  /// prefix whose factors the solve and the held solve keep between solves.
+  [[nodiscard]] static int leading_bounds(const ConstraintSet& set, const int* warm, int num_warm,
+                                          bool reuse_box_prefix) noexcept;
   [[nodiscard]] bool prefix_matches(const ConstraintSet& set, const int* warm,
                                     int length) const noexcept;
   void save_prefix(const ConstraintSet& set, const int* warm, int length) noexcept;

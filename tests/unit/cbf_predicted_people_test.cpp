@@ -285,6 +285,39 @@ TEST(PredictedPeopleTerm, AheadOfAWalkerTheCourseRowStepsOffItsLineNotOnAhead) {
   EXPECT_NEAR(s.dh_dt, -urgency * 0.5, 1e-9);
 }
 
+TEST(PredictedPeopleTerm, AWalkerCatchingUpFromBehindGetsASidewaysRowBeforeTheContact) {
+  // The defaults: 3 s horizon, 0.25 rad spread. The robot at its 1 m/s cap along +x; a
+  // walker 3 m behind it, 0.2 m to its right, at 1.5 m/s the same way: it closes at 0.5 m/s
+  // and reaches the clearance after (3 - sqrt(D^2 - 0.2^2)) / 0.5 = 4.55 s, beyond the horizon.
+  AnticipationSettings settings;
+  settings.row = AnticipationRow::kCourse;
+  const PredictedPeopleTerm term(settings, {}, kRobotRadius);
+  const Eigen::Vector2d robot(0.0, 0.0);
+  const Eigen::Vector2d cap(1.0, 0.0);
+  const double horizon = settings.horizon;
+  const double contact = (3.0 - std::sqrt(kClearance * kClearance - 0.2 * 0.2)) / 0.5;
+  ASSERT_GT(contact, horizon);
+  BarrierSample s;
+  ASSERT_EQ(write_one(term, robot, Person{{-3.0, -0.2}, {1.5, 0.0}, 0.25}, s, cap), 1);
+  // Nearest within the horizon at its end, the robot then 1.5 m ahead and 0.2 m to the left
+  // of the walker; the walker's disc has grown by spread * 1.5 m/s * 3 s, so they meet.
+  const double miss = std::hypot(1.5, 0.2);
+  const double margin = miss - (kClearance + settings.spread * 1.5 * horizon);
+  ASSERT_LT(margin, 0.0);
+  // Sideways (+y, off the walker's line on the robot's side), nothing along it: running on
+  // ahead at the cap cannot clear a walker faster than the cap. The row binds now, 4.55 s
+  // before the contact, and asks 0.24 m/s sideways, which the robot can give keeping
+  // 0.97 m/s forward.
+  EXPECT_NEAR(s.dh_dx(0), 0.0, 1e-9);
+  EXPECT_NEAR(s.dh_dx(1), 1.0, 1e-9);  // urgency horizon / lead = 1
+  // The sideways step counts as the header's minimum alignment, 0.5 (0.2 / ||e|| = 0.13).
+  EXPECT_NEAR(s.h, margin / 0.5 / horizon, 1e-9);
+  EXPECT_LT(s.h, 0.0);
+  EXPECT_NEAR(s.dh_dt, 0.0, 1e-9);  // -n . v0: the robot's velocity has no sideways part
+  // A walker slower than the robot behind it falls back: no row.
+  EXPECT_EQ(write_one(term, robot, Person{{-3.0, -0.2}, {0.8, 0.0}, 0.25}, s, cap), 0);
+}
+
 TEST(PredictedPeopleTerm, CourseRowsForMovingRobotsStandingPeopleAndDeadOnCourses) {
   const PredictedPeopleTerm term(course(3.0), {}, kRobotRadius);
   BarrierSample s;

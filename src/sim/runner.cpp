@@ -141,6 +141,9 @@ void Runner::step(int k, TraceRecord& record) noexcept {
 
   record.stl_slack = result_.stl_slack;
   record.fov_slack = result_.fov_slack;
+  record.anticipation_slack = result_.anticipation_slack;
+  record.people_slack = result_.people_slack;
+  record.fallback = result_.fallback;
   record.escaping = result_.escaping;
   record.status = result_.status;
   record.relaxed_safety_task = result_.relaxed_safety_task;

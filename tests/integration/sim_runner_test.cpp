@@ -1,10 +1,12 @@
 // The simulation loop end to end: a reach-goal run with Omni3 among a disc and a crossing
-// pedestrian, detection starting the specification clock, and determinism by seed.
+// pedestrian, detection starting the specification clock, what each step records, and
+// determinism by seed.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "cbfstl/error.hpp"
 #include "cbfstl/sim/metrics.hpp"
@@ -72,8 +74,8 @@ TEST(Runner, ReachesTheGoalSafelyAfterDetection) {
 
 TEST(Runner, TheDefaultAnticipatingControllerCrossesWithoutContact) {
   // The default controller (anticipating rows on) yields to the crossing pedestrian beside
-  // the disc, where it is squeezed between the disc, the pedestrian and its own user: the
-  // fallback answers about 0.6 s there (docs/design/controller.md), and nobody is touched.
+  // the disc, where it is squeezed between the disc, the pedestrian and its own user, and
+  // nobody is touched.
   ReachScenario s;
   control::ControllerSettings settings;
   settings.max_speed = 1.0;
@@ -87,6 +89,35 @@ TEST(Runner, TheDefaultAnticipatingControllerCrossesWithoutContact) {
   EXPECT_GT(m.min_pedestrian_clearance, 0.0);
   EXPECT_EQ(m.failed_steps, 0);
   EXPECT_LT((trace.back().robot.head<2>() - s.goal).norm(), 0.3);
+
+  // The anticipating rows' slack is recorded: the robot gives way to the walker only partly.
+  bool anticipation_slack = false;
+  for (const TraceRecord& r : trace) anticipation_slack |= r.anticipation_slack > 0.0;
+  EXPECT_TRUE(anticipation_slack);
+}
+
+TEST(Runner, RecordsWhatEachFallbackStepGaveUp) {
+  // The paper's controller (no anticipating rows) meets a walker head-on at 2 m/s, faster
+  // than its 1 m/s cap, with its user behind it: the hard rows conflict and the fallback
+  // answers.
+  ReachScenario s;
+  std::vector<ScriptedPedestrian> walkers;
+  walkers.push_back(ScriptedPedestrian::constant_velocity({8.0, 0.02}, {-2.0, 0.0}, 0.25));
+  s.crowd = Crowd(std::move(walkers), {});
+  const Trace trace = run(s);
+  int fallback_steps = 0;
+  bool people_slack = false;
+  for (const TraceRecord& r : trace) {
+    const bool infeasible = r.status == control::StepStatus::kInfeasible;
+    EXPECT_EQ(infeasible, r.fallback != control::Fallback::kNone) << "t = " << r.time;
+    if (!infeasible) {
+      EXPECT_EQ(r.people_slack, 0.0) << "t = " << r.time;
+    }
+    fallback_steps += infeasible ? 1 : 0;
+    people_slack |= r.people_slack > 0.0;
+  }
+  EXPECT_GT(fallback_steps, 0);
+  EXPECT_TRUE(people_slack);
 }
 
 TEST(Runner, TheRobotPositionIsTheExactFlowOfTheRecordedCommands) {

@@ -44,7 +44,11 @@ std::string trace_text(const sim::Trace& trace) {
     put(out, r.user_distance);
     put(out, r.stl_slack);
     put(out, r.fov_slack);
+    put(out, r.anticipation_slack);
+    put(out, r.people_slack);
     put(out, static_cast<int>(r.status));
+    put(out, static_cast<int>(r.fallback));
+    put(out, r.escaping ? 1 : 0);
     put(out, r.num_active);
     out += r.active();
     out += " | ";

@@ -75,7 +75,11 @@ sim::Trace two_records() {
   b.fov_h2 = 2.0;
   b.user_view = sim::UserView::kInView;
   b.stl_slack = 0.5;
+  b.anticipation_slack = 0.25;
+  b.people_slack = 0.125;
   b.status = control::StepStatus::kRelaxed;
+  b.fallback = control::Fallback::kPeopleRelaxed;
+  b.escaping = true;
   b.num_active = 3;
   b.iterations = 12;
   b.people_observed = 2;
@@ -92,9 +96,8 @@ const char* const kHeader =
     "user.x,user.y,user.vx,user.vy,user.heading,user.distance,user.detected,user.in_view,"
     "barrier.obstacles,barrier.people,barrier.anticipation,barrier.fov,barrier.stl,"
     "barrier.safety_tasks,"
-    "rows.obstacles,rows.people,rows.anticipation,rows.fov,rows.stl,rows.safety_tasks,fov.h1,fov."
-    "h2,slack.stl,slack."
-    "fov,status,"
+    "rows.obstacles,rows.people,rows.anticipation,rows.fov,rows.stl,rows.safety_tasks,"
+    "fov.h1,fov.h2,slack.stl,slack.fov,slack.anticipation,slack.people,status,fallback,escaping,"
     "active,qp.iterations,people.observed,people.dropped,step_time_us,spec_clock,"
     "task.reach.active,task.reach.gamma,task.reach.robustness,task.reach.done,"
     "task.stay.active,task.stay.gamma,task.stay.robustness,task.stay.done\n";
@@ -120,10 +123,10 @@ TEST(IoTraceCsvWriter, WritesEveryFieldOfTwoRecordsExactly) {
       std::string(kHeader) +
       "0,1,2,0.5,0.25,0.125,0.25,-0.375,0.25,-0.5,1,3,4,0.5,0,0,2.5,0,0,1.5,"
       "inf,inf,inf,inf,0,1,0,0,0,0,0,"
-      "0.75,-0.125,0,0,0,2,7,1,0,12.5,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"
+      "0.75,-0.125,0,0,0,0,0,0,0,2,7,1,0,12.5,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"
       "0.02,1.005,2,0.49,0,0,0,0,0,0,0,2.9,4.1,-0.25,0.125,3,2.25,1,1,1.25,"
       "0.5,0.75,0.0625,-0.5,0,1,2,3,2,1,0,"
-      "1,2,0.5,0,1,3,12,2,1,-inf,0,1,-1,-0.75,1,1,0.25,0.375,0\n";
+      "1,2,0.5,0,0.25,0.125,1,1,1,3,12,2,1,-inf,0,1,-1,-0.75,1,1,0.25,0.375,0\n";
   EXPECT_EQ(csv(two_records()), expected);
 }
 
@@ -133,8 +136,8 @@ TEST(IoTraceCsvWriter, TheStepTimeColumnIsOptional) {
   EXPECT_NE(text.find(",people.dropped,spec_clock,"), std::string::npos);
   EXPECT_NE(text.find("\n0,1,2,0.5,"), std::string::npos);
   EXPECT_NE(text.find(",7,1,0,-inf,0,-inf,-inf,0,0,-inf,-inf,0\n"), std::string::npos) << text;
-  EXPECT_EQ(trace_columns(3, kTasks).size(), 49u);
-  EXPECT_EQ(trace_columns(3, kTasks, {.step_time = false}).size(), 48u);
+  EXPECT_EQ(trace_columns(3, kTasks).size(), 53u);
+  EXPECT_EQ(trace_columns(3, kTasks, {.step_time = false}).size(), 52u);
 }
 
 TEST(IoTraceCsvWriter, StatusIsWrittenAsItsCode) {

@@ -64,6 +64,12 @@ struct TraceRecord {
 
   double stl_slack = 0.0;
   double fov_slack = 0.0;
+  /// The anticipating rows' common slack (StepResult::anticipation_slack) and the fallback's
+  /// people slack (StepResult::people_slack).
+  double anticipation_slack = 0.0;
+  double people_slack = 0.0;
+  /// What the controller gave up when the hard rows conflicted (StepResult::fallback).
+  control::Fallback fallback = control::Fallback::kNone;
   /// The controller led a standstill escape this step (control::StepResult::escaping).
   bool escaping = false;
   control::StepStatus status = control::StepStatus::kInvalidInput;

@@ -63,10 +63,11 @@ void fill_row(std::size_t k, const sim::TraceRecord& r, const Layout& layout,
   for (const double h : r.min_barrier) row.push_back(h);
   for (const int rows : r.term_rows) row.push_back(rows);
   row.insert(row.end(),
-             {r.fov_h1, r.fov_h2, r.stl_slack, r.fov_slack,
-              static_cast<double>(static_cast<int>(r.status)), static_cast<double>(r.num_active),
-              static_cast<double>(r.iterations), static_cast<double>(r.people_observed),
-              static_cast<double>(r.people_dropped)});
+             {r.fov_h1, r.fov_h2, r.stl_slack, r.fov_slack, r.anticipation_slack, r.people_slack,
+              static_cast<double>(static_cast<int>(r.status)),
+              static_cast<double>(static_cast<int>(r.fallback)), flag(r.escaping),
+              static_cast<double>(r.num_active), static_cast<double>(r.iterations),
+              static_cast<double>(r.people_observed), static_cast<double>(r.people_dropped)});
   if (layout.step_time) row.push_back(r.step_time_us);
   row.push_back(r.spec_clock);
 
@@ -104,7 +105,8 @@ std::vector<std::string> trace_columns(int inputs, std::span<const std::string> 
   for (int i = 0; i < control::kNumTermKinds; ++i) {
     names.push_back("rows." + std::string(control::to_string(static_cast<control::TermKind>(i))));
   }
-  names.insert(names.end(), {"fov.h1", "fov.h2", "slack.stl", "slack.fov", "status", "active",
+  names.insert(names.end(), {"fov.h1", "fov.h2", "slack.stl", "slack.fov", "slack.anticipation",
+                             "slack.people", "status", "fallback", "escaping", "active",
                              "qp.iterations", "people.observed", "people.dropped"});
   if (options.step_time) names.emplace_back("step_time_us");
   names.emplace_back("spec_clock");

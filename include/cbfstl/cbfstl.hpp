@@ -22,6 +22,7 @@
 #include "cbfstl/control/liveness.hpp"
 #include "cbfstl/control/setting_warnings.hpp"
 #include "cbfstl/control/settings.hpp"
+#include "cbfstl/control/step_aside.hpp"
 #include "cbfstl/control/step_result.hpp"
 #include "cbfstl/error.hpp"
 #include "cbfstl/model/omni3.hpp"

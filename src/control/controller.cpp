@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "cbfstl/cbf/speed_cap.hpp"
+#include "cbfstl/control/step_aside.hpp"
 
 namespace cbfstl::control {
 namespace {
@@ -15,6 +16,9 @@ namespace {
 /// A slack below this counts as zero: the row was met without relaxation.
 constexpr double kSlackTolerance = 1e-9;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// The step aside's candidates meet a row within this much, as strict as the solver's own
+/// feasibility: a candidate must not give up what the QP kept.
+constexpr double kCandidateRowTolerance = 1e-9;
 /// The fallback's people slack [m^2 of barrier]: exact-penalty weights far above every other
 /// slack's, so the people rows give way only as far as the conflict forces them.
 constexpr double kPeopleSlackLinearWeight = 1e7;
@@ -125,6 +129,7 @@ Controller::Controller(const model::RobotModel& model, cbf::StaticObstacles obst
   input_upper_ = model.input_upper();
   previous_input_.setZero(num_inputs_);
   escape_input_.setZero(num_inputs_);
+  step_aside_input_.setZero(num_inputs_);
 }
 
 void Controller::set_stl_barrier(cbf::BarrierProvider* provider) noexcept {
@@ -239,19 +244,23 @@ void Controller::add_heading_cost(const model::State& x) noexcept {
   }
 }
 
-bool Controller::escape_input_for(const Eigen::Vector2d& v) noexcept {
-  // Least squares over the inputs: (g^T g + ridge) u = g^T [v, 0]. The ridge, far below the
+Controller::TwistMap Controller::twist_to_input() const noexcept {
+  // Least squares over the inputs: u = (g^T g + ridge)^-1 g^T twist. The ridge, far below the
   // entries, only keeps a model with fewer planar directions than inputs solvable.
   using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, model::kMaxInputs,
                                model::kMaxInputs>;
-  const Eigen::Vector3d twist(v.x(), v.y(), 0.0);
   Square normal = g_.transpose() * g_;
   const double ridge = 1e-12 * std::max(1.0, normal.trace());
   normal.diagonal().array() += ridge;
-  const model::Input rhs = g_.transpose() * twist;
-  escape_input_ = normal.ldlt().solve(rhs);
-  return escape_input_.allFinite() &&
-         (g_.topRows<2>() * escape_input_ - v).norm() <= 1e-6 * (1.0 + v.norm());
+  return normal.ldlt().solve(g_.transpose());
+}
+
+bool Controller::input_for(const TwistMap& map, const Eigen::Vector2d& v, double omega,
+                           model::Input& u) const noexcept {
+  const Eigen::Vector3d twist(v.x() - drift_(0), v.y() - drift_(1), omega - drift_(2));
+  u.noalias() = map * twist;
+  // Only the planar velocity must come out exactly; the yaw rate is the model's best.
+  return u.allFinite() && (g_.topRows<2>() * u - twist.head<2>()).norm() <= 1e-6 * (1.0 + v.norm());
 }
 
 bool Controller::plan_escape(const cbf::TermInput& input) noexcept {
@@ -266,7 +275,8 @@ bool Controller::plan_escape(const cbf::TermInput& input) noexcept {
     liveness_.stop();
     return false;
   }
-  return escape_input_for(std::min(live.escape_speed, reachable_speed_) * direction);
+  return input_for(twist_to_input(), std::min(live.escape_speed, reachable_speed_) * direction, 0.0,
+                   escape_input_);
 }
 
 void Controller::update_liveness(const cbf::TermInput& input, const StepResult& result) noexcept {
@@ -538,6 +548,7 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
   add_term_rows(safety_task_term_, TermKind::kSafetyTasks, input, settings_.obstacle_gain, -1,
                 arc_dip_rate, result);
   add_no_closing_rows(input, people_rows);
+  const int hard_end = problem_.num_rows();  // the soft rows follow
   add_soft_rows(input, result);
 
   // Each person's row asks no more than the robot can do for it alone, the others unchanged:
@@ -551,10 +562,106 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
   if (status == qp::Status::kSolved) {
     result.fallback = Fallback::kPeopleRelaxed;
     result.people_slack = capped + std::max(0.0, qp_result_.u(people_slack_column_));
+    if (step_aside(input, people_first, people_rows, hard_end)) {
+      result.fallback = Fallback::kSteppedAside;
+    }
     return qp::Status::kInfeasible;  // the first QP's verdict: the hard rows conflicted
   }
   if (status == qp::Status::kInfeasible) result.fallback = Fallback::kLeastViolation;
   return status;
+}
+
+bool Controller::meets_hard_rows(const model::Input& u, int relaxed_first, int relaxed_count,
+                                 int hard_end) const noexcept {
+  constexpr double kTolerance = kCandidateRowTolerance;
+  for (int i = 0; i < num_inputs_; ++i) {
+    if (u(i) < problem_.lower(i) - kTolerance || u(i) > problem_.upper(i) + kTolerance) {
+      return false;
+    }
+  }
+  for (int r = 0; r < hard_end; ++r) {
+    if (r >= relaxed_first && r < relaxed_first + relaxed_count) continue;
+    double au = 0.0;
+    for (int i = 0; i < num_inputs_; ++i) au += problem_.A(r, i) * u(i);
+    if (au < problem_.b(r) - kTolerance) return false;
+  }
+  return true;
+}
+
+bool Controller::keeps_view(const model::Input& u) const noexcept {
+  // The FOV rows with the QP's own FOV slack: the user no further out of view than the QP's
+  // command would leave them.
+  constexpr double kTolerance = kCandidateRowTolerance;
+  for (int j = 0; j < num_row_terms_; ++j) {
+    const auto js = static_cast<std::size_t>(j);
+    if (row_term_[js] != TermKind::kFieldOfView) continue;
+    for (int r = row_start_[js]; r < row_start_[js + 1]; ++r) {
+      double au = problem_.A(r, fov_slack_column_) * qp_result_.u(fov_slack_column_);
+      for (int i = 0; i < num_inputs_; ++i) au += problem_.A(r, i) * u(i);
+      if (au < problem_.b(r) - kTolerance) return false;
+    }
+  }
+  return true;
+}
+
+bool Controller::step_aside(const cbf::TermInput& input, int relaxed_first, int relaxed_count,
+                            int hard_end) noexcept {
+  const double horizon = settings_.anticipation.horizon;
+  if (!(horizon > 0.0)) return false;
+  const Eigen::Vector2d p = input.x.head<2>();
+  const double radius = settings_.robot_radius;
+  const auto u_qp = qp_result_.u.head(num_inputs_);
+  const Eigen::Vector2d own = g_.topRows<2>() * u_qp + drift_.head<2>();
+  // A candidate changes the planar velocity only: it keeps the QP's turn, which the FOV rows
+  // may need.
+  const double omega = g_.row(2).dot(u_qp) + drift_(2);
+  const double latest = earliest_contact(p, own, input.people, input.user, radius, horizon);
+  if (latest == kInfinity) return false;  // the QP's command touches no one
+  // Within the no-closing reach the robot does not close on anyone itself, walkers included:
+  // a step aside that grazes a person walking away (parting, so it never touches on the
+  // prediction) is the robot moving into them when they slow down.
+  const double near = people_term_.margin() + kNoClosingReach;
+  // The candidate that touches latest; of those as late, the nearest to the QP's command (and
+  // of those the first). One no later than the QP's own command leaves it. Closing and the
+  // times are cheap, the row checks are not: score every candidate, then check them best
+  // first.
+  constexpr int kCandidates =
+      kStepAsideDirections * static_cast<int>(kStepAsideSpeedFractions.size());
+  std::array<double, kCandidates> touch{};
+  std::array<double, kCandidates> change{};
+  for (int k = 0; k < kCandidates; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    const Eigen::Vector2d v = step_aside_candidate(k, reachable_speed_);
+    // The user's no-closing row, a hard row checked below, is this dot product: reject early.
+    const bool closes_on_user =
+        input.user != nullptr && (p - input.user->position).dot(v) < -kCandidateRowTolerance;
+    touch[ks] = closes_on_user || closes_on_someone(p, v, input.people, near)
+                    ? -kInfinity
+                    : earliest_contact(p, v, input.people, input.user, radius, horizon);
+    change[ks] = (v - own).squaredNorm();
+  }
+  const TwistMap map = twist_to_input();  // one factorisation for every candidate
+  bool found = false;
+  while (!found) {
+    int best = -1;
+    for (int k = 0; k < kCandidates; ++k) {
+      const auto ks = static_cast<std::size_t>(k);
+      if (!(touch[ks] > latest)) continue;
+      const auto bs = static_cast<std::size_t>(best);
+      if (best < 0 || touch[ks] > touch[bs] ||
+          (touch[ks] == touch[bs] && change[ks] < change[bs])) {
+        best = k;
+      }
+    }
+    if (best < 0) break;
+    const Eigen::Vector2d v = step_aside_candidate(best, reachable_speed_);
+    found = input_for(map, v, omega, step_aside_input_) &&
+            meets_hard_rows(step_aside_input_, relaxed_first, relaxed_count, hard_end) &&
+            keeps_view(step_aside_input_);
+    touch[static_cast<std::size_t>(best)] = -kInfinity;  // checked
+  }
+  if (found) qp_result_.u.head(num_inputs_) = step_aside_input_;
+  return found;
 }
 
 void Controller::add_soft_rows(const cbf::TermInput& input, StepResult& result) noexcept {

@@ -26,6 +26,8 @@ std::string_view to_string(Fallback fallback) noexcept {
       return "people_relaxed";
     case Fallback::kLeastViolation:
       return "least_violation";
+    case Fallback::kSteppedAside:
+      return "stepped_aside";
   }
   return "unknown";
 }

@@ -8,8 +8,10 @@
 ///             its own slack and weights
 ///   fallback: if the hard rows conflict (kInfeasible), a second QP keeps obstacles, the
 ///             user's row and "never close on the user" hard, relaxes the people rows by
-///             the least amount, and prefers stopping (Fallback::kPeopleRelaxed); only if
-///             those conflict too, the least-violation command (Fallback::kLeastViolation).
+///             the least amount, and prefers stopping (Fallback::kPeopleRelaxed), then
+///             steps aside when that command would be walked into (Fallback::kSteppedAside);
+///             only if those conflict too, the least-violation command
+///             (Fallback::kLeastViolation).
 /// step() never throws and never allocates; all storage is sized at construction.
 
 #include <array>
@@ -86,9 +88,14 @@ class Controller {
   /// HeadingPolicy::kFaceMotion: adds w (omega - omega_wanted)^2 to the cost, omega the
   /// command's yaw rate, turning towards the recent direction of travel.
   void add_heading_cost(const model::State& x) noexcept;
-  /// The input closest (least squares) to moving at world-frame planar velocity v without
-  /// turning, into escape_input_; false if the model cannot move in the plane.
-  bool escape_input_for(const Eigen::Vector2d& v) noexcept;
+  /// The least-squares map from a world-frame twist [vx, vy, omega] to the inputs at this
+  /// step's g(x).
+  using TwistMap = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, model::kMaxInputs, 3>;
+  [[nodiscard]] TwistMap twist_to_input() const noexcept;
+  /// The input closest (least squares, `map` from twist_to_input()) to moving at world-frame
+  /// planar velocity v and yaw rate omega, into u; false if the model cannot move at v.
+  bool input_for(const TwistMap& map, const Eigen::Vector2d& v, double omega,
+                 model::Input& u) const noexcept;
   /// While an escape is under way (Liveness): this step's escape command into escape_input_,
   /// or false when the escape ends here (the way ahead is free, or no way round is).
   bool plan_escape(const cbf::TermInput& input) noexcept;
@@ -119,6 +126,17 @@ class Controller {
   /// The second QP of the relaxation ladder, after the first proved the hard rows conflict.
   qp::Status solve_fallback(const Observation& observation, const cbf::TermInput& input,
                             double arc_dip_rate, StepResult& result) noexcept;
+  /// Whether input u keeps the wheel box and every row before `hard_end` but the
+  /// `relaxed_count` relaxed people rows from `relaxed_first` (the fallback's hard rows).
+  [[nodiscard]] bool meets_hard_rows(const model::Input& u, int relaxed_first, int relaxed_count,
+                                     int hard_end) const noexcept;
+  /// Whether input u, with the last QP's FOV slack, meets this QP's FOV rows.
+  [[nodiscard]] bool keeps_view(const model::Input& u) const noexcept;
+  /// After a fallback QP with the people rows relaxed: replaces its command by the sampled
+  /// planar velocity (step_aside.hpp) that touches no one or touches latest, if later than
+  /// the QP's command and meeting the hard rows; returns whether it did.
+  bool step_aside(const cbf::TermInput& input, int relaxed_first, int relaxed_count,
+                  int hard_end) noexcept;
   /// Lowers each of the `count` people rows from row `first` to what the robot could do for
   /// that row alone; returns the largest lowering (the fallback's first stage).
   double cap_people_rows(int first, int count) noexcept;
@@ -165,7 +183,8 @@ class Controller {
   Eigen::Vector2d recent_velocity_ = Eigen::Vector2d::Zero();
   double recent_velocity_time_ = 0.0;
   bool has_recent_velocity_ = false;
-  model::Input escape_input_;  // this step's escape command (Liveness), when escaping
+  model::Input escape_input_;      // this step's escape command (Liveness), when escaping
+  model::Input step_aside_input_;  // the step aside's candidate being checked
   // The STL row's dh/dp this step (zero without a row): the way the task wants to go.
   Eigen::Vector2d stl_progress_ = Eigen::Vector2d::Zero();
 

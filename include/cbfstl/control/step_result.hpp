@@ -42,6 +42,8 @@ enum class Fallback {
   kPeopleRelaxed,   ///< obstacles, the user's row and "never close on the user" held; the
                     ///< people rows were relaxed by StepResult::people_slack, the least needed
   kLeastViolation,  ///< even those conflict: the command that violates them least
+  kSteppedAside,    ///< as kPeopleRelaxed, then the command replaced by a step aside that
+                    ///< touches no one, or later, within the horizon (step_aside.hpp)
 };
 
 [[nodiscard]] std::string_view to_string(Fallback fallback) noexcept;

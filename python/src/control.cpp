@@ -375,7 +375,9 @@ void bind_controller(py::module_& m) {
           "fallback",
           [](const PyStepResult& r) { return std::string(control::to_string(r.result.fallback)); },
           "What the fallback gave up when the hard rows conflicted: 'none', 'people_relaxed' "
-          "(the people rows, by people_slack) or 'least_violation'.")
+          "(the people rows, by people_slack), 'stepped_aside' (as 'people_relaxed', then the "
+          "command replaced by a step aside walked into later or not at all) or "
+          "'least_violation'.")
       .def_property_readonly(
           "people_slack", [](const PyStepResult& r) { return r.result.people_slack; },
           "How far the fallback relaxed the people rows [m^2 of barrier]; 0 otherwise.")

@@ -571,6 +571,12 @@ qp::Status Controller::solve_fallback(const Observation& obs, const cbf::TermInp
   return status;
 }
 
+double Controller::input_part(int r, const model::Input& u) const noexcept {
+  double au = 0.0;
+  for (int i = 0; i < num_inputs_; ++i) au += problem_.A(r, i) * u(i);
+  return au;
+}
+
 bool Controller::meets_hard_rows(const model::Input& u, int relaxed_first, int relaxed_count,
                                  int hard_end) const noexcept {
   constexpr double kTolerance = kCandidateRowTolerance;
@@ -581,9 +587,7 @@ bool Controller::meets_hard_rows(const model::Input& u, int relaxed_first, int r
   }
   for (int r = 0; r < hard_end; ++r) {
     if (r >= relaxed_first && r < relaxed_first + relaxed_count) continue;
-    double au = 0.0;
-    for (int i = 0; i < num_inputs_; ++i) au += problem_.A(r, i) * u(i);
-    if (au < problem_.b(r) - kTolerance) return false;
+    if (input_part(r, u) < problem_.b(r) - kTolerance) return false;
   }
   return true;
 }
@@ -596,8 +600,8 @@ bool Controller::keeps_view(const model::Input& u) const noexcept {
     const auto js = static_cast<std::size_t>(j);
     if (row_term_[js] != TermKind::kFieldOfView) continue;
     for (int r = row_start_[js]; r < row_start_[js + 1]; ++r) {
-      double au = problem_.A(r, fov_slack_column_) * qp_result_.u(fov_slack_column_);
-      for (int i = 0; i < num_inputs_; ++i) au += problem_.A(r, i) * u(i);
+      const double au =
+          problem_.A(r, fov_slack_column_) * qp_result_.u(fov_slack_column_) + input_part(r, u);
       if (au < problem_.b(r) - kTolerance) return false;
     }
   }

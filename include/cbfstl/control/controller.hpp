@@ -126,6 +126,8 @@ class Controller {
   /// The second QP of the relaxation ladder, after the first proved the hard rows conflict.
   qp::Status solve_fallback(const Observation& observation, const cbf::TermInput& input,
                             double arc_dip_rate, StepResult& result) noexcept;
+  /// Row r's input part at input u: A(r, inputs) u (the slack columns left out).
+  [[nodiscard]] double input_part(int r, const model::Input& u) const noexcept;
   /// Whether input u keeps the wheel box and every row before `hard_end` but the
   /// `relaxed_count` relaxed people rows from `relaxed_first` (the fallback's hard rows).
   [[nodiscard]] bool meets_hard_rows(const model::Input& u, int relaxed_first, int relaxed_count,
